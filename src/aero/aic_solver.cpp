@@ -140,7 +140,7 @@ void AicSolver::CheckRightHandSide(const MatXc& rhs, const char* who) const {
 // Column blocks solved side by side on an OpenMP team, OpenBLAS single-threaded inside (as
 // the blocked LU): right after an OpenMP phase (the assembly) OpenBLAS's own threads would
 // start while libgomp's still spin, and a solve ran at ~60 % of its rate. Every block is the
-// same triangular solve on the same factors, so the result does not depend on the team.
+// same triangular solve on the same factors (results agree between team sizes to round-off).
 template <class BlockSolve>
 void AicSolver::ForEachColumnBlock(int m, int blocks, int team, BlockSolve&& solve) const {
   const ScopedBlasThreads single(1);
@@ -151,16 +151,51 @@ void AicSolver::ForEachColumnBlock(int m, int blocks, int team, BlockSolve&& sol
   }
 }
 
+namespace {
+
+/// Rows per panel of the blocked Uᵀ solve in TransposedSolveColumns: a panel is one small
+/// triangular solve and one product with the rows below; 48 rows kept the zgemm efficient and
+/// the skipped-zero granularity fine on the T-tail's 440 boxes (32-128 within 5 %).
+constexpr int kTransposedPanelRows = 48;
+
+/// X = D⁻ᵀ B in place for `count` columns of B (leading dimension ldb) sorted by their first
+/// nonzero row lead[0..count): Uᵀ y = b by row panels, a column joining at the panel that
+/// holds its first nonzero (rows above stay zero: Uᵀ is lower triangular), then Lᵀ z = y
+/// whole and the row interchanges backwards (zgetrs('T')'s steps). Single-threaded BLAS.
+void TransposedSolveColumns(const MatXc& lu, const int* ipiv, cplx* b, int ldb, int count,
+                            const std::vector<int>& lead) {
+  const int n = static_cast<int>(lu.rows());
+  const cplx one(1.0), minus_one(-1.0);
+  const cplx* a = lu.data();
+  int active = 0;  // columns [0, active) have joined
+  for (int r0 = std::min(lead[0], n - 1); r0 < n; r0 += kTransposedPanelRows) {
+    const int r1 = std::min(n, r0 + kTransposedPanelRows), rows = r1 - r0, below = n - r1;
+    while (active < count && lead[active] < r1) ++active;
+    if (active == 0) continue;
+    // Diagonal block of Uᵀ, then the rows below: y[r1:] -= U(r0:r1, r1:)ᵀ y[r0:r1].
+    ztrsm_("L", "U", "T", "N", &rows, &active, &one, a + static_cast<std::ptrdiff_t>(r0) * n + r0,
+           &n, b + r0, &ldb, 1, 1, 1, 1);
+    if (below > 0)
+      zgemm_("T", "N", &below, &active, &rows, &minus_one,
+             a + static_cast<std::ptrdiff_t>(r1) * n + r0, &n, b + r0, &ldb, &one, b + r1, &ldb,
+             1, 1);
+  }
+  ztrsm_("L", "L", "T", "U", &n, &count, &one, a, &n, b, &ldb, 1, 1, 1, 1);
+  const int k1 = 1, minus_one_step = -1;
+  zlaswp_(&count, b, &ldb, &k1, &n, ipiv, &minus_one_step);
+}
+
+}  // namespace
+
 MatXc AicSolver::SolveTransposed(MatXc rhs) const {
   CheckRightHandSide(rhs, "SolveTransposed");
   const int n = static_cast<int>(lu_.rows());
   const int m = static_cast<int>(rhs.cols());
   if (m == 0) return rhs;
   // zgetrs('T') is Uᵀ y = b, Lᵀ z = y, then the row interchanges backwards. Uᵀ is lower
-  // triangular, so rows of b above its first nonzero stay zero in y: columns sorted by their
-  // first nonzero row and solved in blocks on the trailing part of Uᵀ. Local right-hand sides
-  // (the strip-load functionals of the load tensor: one strip's boxes each) skip about two
-  // thirds of the Uᵀ work.
+  // triangular, so rows of b above its first nonzero stay zero in y: the Uᵀ half runs by row
+  // panels and a column joins at its first nonzero. Local right-hand sides (the strip-load
+  // functionals of the load tensor: one strip's boxes each) skip about two thirds of it.
   std::vector<int> lead(m), order(m);
   for (int c = 0; c < m; ++c) {
     int r = 0;
@@ -178,20 +213,21 @@ MatXc AicSolver::SolveTransposed(MatXc rhs) const {
     for (int c = 0; c < m; ++c) sorted.col(c) = rhs.col(order[c]);
   }
   MatXc& x = in_order ? rhs : sorted;
-  constexpr int kMinColumnsPerBlock = 8;
-  const int team = std::max(1, TeamSize(blas_threads_));
-  const int blocks = std::max(1, std::min(4 * team, m / kMinColumnsPerBlock));
-  const cplx one(1.0);
-  ForEachColumnBlock(m, blocks, team, [&](int c0, int nrhs) {
-    cplx* b = x.data() + static_cast<std::ptrdiff_t>(c0) * n;
-    const int f = std::min(lead[order[c0]], n - 1);  // the block's first nonzero row
-    const int nt = n - f;
-    ztrsm_("L", "U", "T", "N", &nt, &nrhs, &one,
-           lu_.data() + (static_cast<std::ptrdiff_t>(f) * n + f), &n, b + f, &n, 1, 1, 1, 1);
-    ztrsm_("L", "L", "T", "U", &n, &nrhs, &one, lu_.data(), &n, b, &n, 1, 1, 1, 1);
-    const int k1 = 1, minus_one = -1;
-    zlaswp_(&nrhs, b, &n, &k1, &n, ipiv_.data(), &minus_one);
-  });
+  // The sorted columns are dealt out to the OpenMP team like cards: member t solves columns
+  // t, t + team, t + 2 team, … — a strided matrix (leading dimension team·n), no copy — so
+  // every member gets the same mix of long and short solves and runs the BLAS on many columns
+  // at once (OpenBLAS single-threaded meanwhile, as in ForEachColumnBlock).
+  constexpr int kMinColumnsPerMember = 8;
+  const int team = std::max(1, std::min(TeamSize(blas_threads_), m / kMinColumnsPerMember));
+  const ScopedBlasThreads single(1);
+#pragma omp parallel for num_threads(team) schedule(static, 1) if (team > 1)
+  for (int t = 0; t < team; ++t) {
+    const int count = (m - t + team - 1) / team;
+    std::vector<int> member_lead(count);
+    for (int e = 0; e < count; ++e) member_lead[e] = lead[order[t + e * team]];
+    TransposedSolveColumns(lu_, ipiv_.data(), x.data() + static_cast<std::ptrdiff_t>(t) * n,
+                           team * n, count, member_lead);
+  }
   if (!in_order)
     for (int c = 0; c < m; ++c) rhs.col(order[c]) = sorted.col(c);
   return rhs;

@@ -6,6 +6,7 @@
 
 #include "dlmf/common/blas.h"
 #include "dlmf/common/error.h"
+#include "dlmf/common/lapack.h"
 
 namespace dlmf::descramble {
 
@@ -58,6 +59,25 @@ MatXc FunctionalColumns(const aero::Mesh& mesh, const StripModel& strips,
   return gt;
 }
 
+/// out[μ·stride] = Σ_{b ∈ boxes} x_b φ_μ(b) for μ < kMotions, x and φ as (re, im) pairs (φ
+/// packed 4 motions per box), in real arithmetic: a product through std::complex neither
+/// vectorizes nor pipelines (it checks for NaN).
+template <int kMotions>
+void StripSums(const std::vector<int>& boxes, const double* x, const double* phi, cplx* out,
+               int stride) {
+  double acc[2 * kMotions] = {};
+  for (int b : boxes) {
+    const double xr = x[2 * b], xi = x[2 * b + 1];
+    const double* f = phi + 8 * static_cast<std::size_t>(b);
+    for (int mu = 0; mu < kMotions; ++mu) {
+      acc[2 * mu] += xr * f[2 * mu] - xi * f[2 * mu + 1];
+      acc[2 * mu + 1] += xr * f[2 * mu + 1] + xi * f[2 * mu];
+    }
+  }
+  for (int mu = 0; mu < kMotions; ++mu)
+    out[static_cast<std::ptrdiff_t>(mu) * stride] = cplx(acc[2 * mu], acc[2 * mu + 1]);
+}
+
 }  // namespace
 
 LoadTensor ComputeLoadTensor(const aero::Mesh& mesh, const StripModel& strips,
@@ -77,76 +97,145 @@ LoadTensor ComputeLoadTensor(const aero::Mesh& mesh, const StripModel& strips,
   t.data.assign(static_cast<std::size_t>(ns) * nc * kNumLoads * kNumMotions * nm, cplx(0.0));
 
   // Adjoint evaluation: the tensor is G D⁻¹ W over all (component, motion, mode) right-hand
-  // sides W, G the strip-load functionals. H = G D⁻¹ costs one transposed solve per
+  // sides W, G the strip-load functionals. X = D⁻ᵀ Gᵀ costs one transposed solve per
   // functional (≈ 3 per strip) instead of one solve per right-hand side (5 per component and
-  // mode); each component's block is then H restricted to its boxes times its downwash.
+  // mode); functional g's loads due to component m are then X(:, g) on m's boxes times m's
+  // downwash.
   const std::vector<LoadFunctional> functionals = NonzeroLoadFunctionals(strips);
-  // H = G D⁻¹, n_functionals × n_boxes: a box's column is contiguous.
-  const MatXc h = solver.SolveTransposed(FunctionalColumns(mesh, strips, functionals)).transpose();
-
-  std::vector<std::vector<int>> component_boxes(nc);
-  for (int i = 0; i < n; ++i) component_boxes[strips.box_component[i]].push_back(i);
+  const int n_g = static_cast<int>(functionals.size());
+  const MatXc x = solver.SolveTransposed(FunctionalColumns(mesh, strips, functionals));
 
   // Rigid strip motions (h, α, β, δ) move a strip as a whole: their downwash is the downwash
-  // φ_μ(b) of the unit motion times the strip's dof, so per component and rigid motion
-  //   loads(g, j) = Σ_{s ∈ m} P_μ(g, s) d[s][μ][j],   P_μ(g, s) = Σ_{b ∈ s} H(g, b) φ_μ(b),
-  // n_functionals × n_boxes work instead of a product with n_modes columns. φ_μ comes from
+  // φ_μ(b) of the unit motion times the strip's dof, so for functional g, component m and
+  // rigid motion μ
+  //   loads(j) = Σ_{s ∈ m} P_μ(s) d[s][μ][j],   P_μ(s) = Σ_{b ∈ s} X(b, g) φ_μ(b),
+  // n_boxes work per functional instead of a product with n_modes columns. φ_μ comes from
   // MotionPart/Downwash of a unit dof on every strip (a box only sees its own strip's dof),
   // so it is the same definition as the modes' downwash. The camber motion is box by box: a
-  // product with H.
+  // product of X on m's boxes with m's camber downwash.
   Descrambled unit;
   unit.strip_dof = MatX::Ones(4 * static_cast<Eigen::Index>(ns), 1);
   std::vector<VecXc> phi(4);  // φ_μ(b): the unit motion of b's own strip
   for (int mu = 0; mu < 4; ++mu)
-    phi[mu] = gaf::Downwash(mesh, MotionPart(mesh, strips, unit, static_cast<Motion>(mu)), k).col(0);
+    phi[mu] =
+        gaf::Downwash(mesh, MotionPart(mesh, strips, unit, static_cast<Motion>(mu)), k).col(0);
   const MatXc camber = gaf::Downwash(mesh, MotionPart(mesh, strips, d, Motion::kCamber), k);
-  std::vector<std::vector<int>> component_strips(nc);
-  for (int si = 0; si < ns; ++si) component_strips[strips.strips[si].component].push_back(si);
+  // φ_μ(b) packed box by box as (re, im) for μ = 0..3, and d[s][μ][j] per motion as an
+  // n_strips × n_modes matrix.
+  std::vector<double> phi_box(8 * static_cast<std::size_t>(n));
+  for (int b = 0; b < n; ++b)
+    for (int mu = 0; mu < 4; ++mu) {
+      phi_box[8 * b + 2 * mu] = phi[mu](b).real();
+      phi_box[8 * b + 2 * mu + 1] = phi[mu](b).imag();
+    }
+  std::vector<MatX> dof(4, MatX(ns, nm));
+  for (int mu = 0; mu < 4; ++mu)
+    for (int j = 0; j < nm; ++j)
+      for (int si = 0; si < ns; ++si) dof[mu](si, j) = d.strip_dof(4 * si + mu, j);
+  // Rigid motions a strip has: h, α; β with a control surface; δ with a tab.
+  std::vector<int> strip_motions(ns, 2);
+  for (const LoadFunctional& f : functionals)
+    strip_motions[f.strip] = std::max(strip_motions[f.strip], f.load + 1);
 
-  // Components side by side on an OpenMP team (OpenBLAS single-threaded inside, so the two
-  // thread pools never compete); each writes only its own m-slice of the tensor and only the
-  // rows of its own boxes in w_total, the whole modes' downwash (for box_force_total).
-  MatXc w_total = MatXc::Zero(n, nm);
-  const auto n_g = static_cast<Eigen::Index>(functionals.size());
-  const bool parallel = nc > 1;
+  // The whole modes' downwash Σ_μ (rigid + camber), for box_force_total.
+  MatXc w_total = camber;
+  for (int j = 0; j < nm; ++j)
+    for (int b = 0; b < n; ++b) {
+      const double* dj = &d.strip_dof(4 * strips.box_strip[b], j);  // h, α, β, δ of b's strip
+      w_total(b, j) +=
+          phi[0](b) * dj[0] + phi[1](b) * dj[1] + phi[2](b) * dj[2] + phi[3](b) * dj[3];
+    }
+
+  // Each component's boxes as runs of consecutive mesh indices (whole panels), and its strips
+  // (StripModel keeps them component by component).
+  std::vector<std::vector<std::pair<int, int>>> runs(nc);
+  for (int b = 0; b < n;) {
+    int e = b;
+    while (e < n && strips.box_component[e] == strips.box_component[b]) ++e;
+    runs[strips.box_component[b]].emplace_back(b, e);
+    b = e;
+  }
+  std::vector<int> strip_begin(nc + 1, ns);  // component m's strips: [begin[m], begin[m+1])
+  for (int si = ns - 1; si >= 0; --si) strip_begin[strips.strips[si].component] = si;
+  for (int m = nc - 1; m >= 0; --m) strip_begin[m] = std::min(strip_begin[m], strip_begin[m + 1]);
+  for (int si = 0; si < ns; ++si)
+    DLMF_ASSERT(si >= strip_begin[strips.strips[si].component] &&
+                    si < strip_begin[strips.strips[si].component + 1],
+                "strips are not grouped by component");
+
+  // The strips of component m that have motion μ: [first, last + 1) (h, α: all of them).
+  std::vector<std::pair<int, int>> motion_strips(4 * static_cast<std::size_t>(nc), {0, 0});
+  for (int m = 0; m < nc; ++m)
+    for (int mu = 0; mu < 4; ++mu) {
+      auto& [first, end] = motion_strips[4 * m + mu];
+      first = strip_begin[m + 1];
+      end = strip_begin[m];
+      for (int si = strip_begin[m]; si < strip_begin[m + 1]; ++si)
+        if (strip_motions[si] > mu) {
+          first = std::min(first, si);
+          end = si + 1;
+        }
+    }
+
+  // One block of functionals per member of the OpenMP team (every functional costs the same
+  // work; OpenBLAS single-threaded inside): a block writes only its functionals' (strip,
+  // load) entries of the tensor.
+  const int team = std::max(1, std::min(solver.FactorThreads(), n_g / 8));
   {
-    const aero::ScopedBlasThreads blas(parallel ? 1 : 0);  // restored before the forward solve
-#pragma omp parallel for schedule(dynamic, 1) if (parallel)
-    for (int m = 0; m < nc; ++m) {
-      const std::vector<int>& boxes = component_boxes[m];
-      const std::vector<int>& own = component_strips[m];
-      const auto nb = static_cast<Eigen::Index>(boxes.size());
-      const auto nsm = static_cast<Eigen::Index>(own.size());
-      if (nb == 0) continue;
-      std::vector<int> local(ns, -1);  // strip index → column of P
-      for (Eigen::Index e = 0; e < nsm; ++e) local[own[e]] = static_cast<int>(e);
-      auto store = [&](int mu, const MatXc& loads) {  // loads: n_functionals × n_modes
-        for (Eigen::Index g = 0; g < n_g; ++g) {
-          const auto [s, r] = functionals[static_cast<std::size_t>(g)];
-          for (int j = 0; j < nm; ++j) t(s, m, r, mu, j) = loads(g, j);
+    const aero::ScopedBlasThreads single(1);
+#pragma omp parallel for num_threads(team) schedule(static, 1) if (team > 1)
+    for (int blk = 0; blk < team; ++blk) {
+      const int g0 = n_g * blk / team, g1 = n_g * (blk + 1) / team, rows = g1 - g0;
+      MatXc loads(rows, nm);
+      auto store = [&](int m, int mu) {
+        for (int g = g0; g < g1; ++g) {
+          const auto [sg, r] = functionals[g];
+          cplx* out = &t(sg, m, r, mu, 0);
+          for (int j = 0; j < nm; ++j) out[j] = loads(g - g0, j);
         }
       };
-      for (int mu = 0; mu < 4; ++mu) {
-        MatXc p = MatXc::Zero(n_g, nsm);
-        MatXc dof(nsm, nm);
-        for (Eigen::Index e = 0; e < nsm; ++e)
-          dof.row(e) = d.strip_dof.row(4 * own[e] + mu).cast<cplx>();
-        for (int b : boxes) {
-          const cplx f = phi[mu](b);
-          if (f == cplx(0.0)) continue;
-          const int c = local[strips.box_strip[b]];
-          p.col(c) += f * h.col(b);
-          w_total.row(b) += f * dof.row(c);
+      // p(g − g0, 4 s + μ) = P_μ(s) of functional g, in real arithmetic (a product through
+      // std::complex neither vectorizes nor pipelines: it checks for NaN).
+      MatXc p = MatXc::Zero(rows, 4 * static_cast<Eigen::Index>(ns));
+      for (int g = g0; g < g1; ++g) {
+        const double* xg = reinterpret_cast<const double*>(x.col(g).data());
+        for (int si = 0; si < ns; ++si) {
+          cplx* out = &p(g - g0, 4 * si);
+          const std::vector<int>& boxes = strips.strips[si].boxes;
+          switch (strip_motions[si]) {
+            case 2: StripSums<2>(boxes, xg, phi_box.data(), out, rows); break;
+            case 3: StripSums<3>(boxes, xg, phi_box.data(), out, rows); break;
+            default: StripSums<4>(boxes, xg, phi_box.data(), out, rows); break;
+          }
         }
-        store(mu, p * dof);
       }
-      MatXc h_m(n_g, nb), w_c(nb, nm);
-      for (Eigen::Index e = 0; e < nb; ++e) {
-        h_m.col(e) = h.col(boxes[e]);
-        w_c.row(e) = camber.row(boxes[e]);
-        w_total.row(boxes[e]) += camber.row(boxes[e]);
+      // loads(g, j) = Σ_{s ∈ m} P_μ(s) d[s][μ][j]: complex times real, as one real product on
+      // p's interleaved (re, im) rows (the columns 4 s + μ of one μ are 4 columns apart).
+      const double one = 1.0, zero = 0.0;
+      const int two_rows = 2 * rows, lda = 8 * rows;
+      for (int m = 0; m < nc; ++m)
+        for (int mu = 0; mu < 4; ++mu) {
+          const auto [s0, s1] = motion_strips[4 * m + mu];
+          const int nsm = s1 - s0;
+          if (nsm <= 0) continue;  // no strip of m has this motion: its loads stay zero
+          const cplx* p_mu = p.data() + static_cast<std::ptrdiff_t>(4 * s0 + mu) * rows;
+          dgemm_("N", "N", &two_rows, &nm, &nsm, &one, reinterpret_cast<const double*>(p_mu),
+                 &lda, dof[mu].data() + s0, &ns, &zero, reinterpret_cast<double*>(loads.data()),
+                 &two_rows, 1, 1);
+          store(m, mu);
+        }
+      // Camber: loads(g, j) = Σ_{b ∈ m} X(b, g) camber(b, j), one product per run of boxes.
+      const cplx c_one(1.0);
+      for (int m = 0; m < nc; ++m) {
+        loads.setZero();
+        for (const auto& [b0, b1] : runs[m]) {
+          const int len = b1 - b0;
+          const cplx* x_run = x.data() + static_cast<std::ptrdiff_t>(g0) * n + b0;
+          zgemm_("T", "N", &rows, &nm, &len, &c_one, x_run, &n, camber.data() + b0, &n, &c_one,
+                 loads.data(), &rows, 1, 1);
+        }
+        store(m, static_cast<int>(Motion::kCamber));
       }
-      store(static_cast<int>(Motion::kCamber), Times(h_m, w_c));
     }
   }
   t.box_force_total = aero::BoxForces(mesh, solver.Solve(std::move(w_total)));

@@ -14,7 +14,9 @@
 // (0 = leave the BLAS default) — OpenBLAS's own pool. The blocked LU and solves of 16 or
 // more right-hand sides instead run an OpenMP team of that many threads (0 = the BLAS
 // default count), column blocks side by side, with OpenBLAS set to one thread meanwhile, so
-// the two pools never oversubscribe the cores (and the result does not depend on the team).
+// the two pools never oversubscribe the cores. The factors do not depend on the team; a
+// solve's columns do to round-off only (which columns share a BLAS call changes its kernel
+// edges: under 1e-15 relative between 1 and 2 threads).
 #pragma once
 
 #include <memory>
@@ -57,9 +59,10 @@ class AicSolver {
   MatXc Solve(MatXc rhs) const;
   /// X = D⁻ᵀ rhs (plain transpose, no conjugate), same factors: the adjoint solve. A linear
   /// functional of the pressures gᵀ ΔCp equals (D⁻ᵀ g)ᵀ w for every downwash w, so a few
-  /// functionals of many right-hand sides cost one solve per functional. Columns are
-  /// solved in blocks by their first nonzero row, skipping the leading zeros in the Uᵀ half
-  /// (local functionals, one strip each, skip about two thirds of it).
+  /// functionals of many right-hand sides cost one solve per functional. The Uᵀ half runs
+  /// by row panels and a column joins at the panel of its first nonzero row (local
+  /// functionals, one strip each, skip about two thirds of it); the columns, sorted by that
+  /// row, are dealt out to the OpenMP team in turn so every member gets the same mix.
   MatXc SolveTransposed(MatXc rhs) const;
 
   int size() const { return static_cast<int>(lu_.rows()); }

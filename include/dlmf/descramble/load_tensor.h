@@ -12,10 +12,13 @@
 // stored as F[s][m][r][μ][j] (complex), plus the total unfactored box forces per mode.
 // Evaluation (adjoint): each strip load is a linear functional gᵀ ΔCp of the pressures, so the
 // tensor is G D⁻¹ W = (D⁻ᵀ Gᵀ)ᵀ W: one transposed solve per nonzero functional (L and M on
-// every strip, T where a control surface or tab is, Q where a tab is), then one product per
-// component with its downwash, plus the n_modes forward solves of the whole modes for
-// box_force_total. Same numbers as the forward route (all n_components × 5 × n_modes solves)
-// to round-off, at a fraction of the solves (benchmarks/README.md).
+// every strip, T where a control surface or tab is, Q where a tab is). A rigid motion's
+// downwash is the unit motion's downwash times the strip's dof, so its loads are strip sums
+// of X = D⁻ᵀ Gᵀ against the unit downwash times the dof (no product with the modes); the
+// camber's are one product per component of X on its boxes with its camber downwash. Plus
+// the n_modes forward solves of the whole modes for box_force_total. Same numbers as the
+// forward route (all n_components × 5 × n_modes solves) to round-off, at a fraction of the
+// solves (benchmarks/README.md).
 // Generalized forces (receiving mode i, source mode j):
 //   Q_ij = Σ_s Σ_r d[s][r][i] · Σ_m ( Σ_{μ≠c} a[s][m](r, μ) F[s][m][r][μ][j] + F[s][m][r][c][j] )
 //          + Σ_b c_i(x_b) F^{total}_{b,j}
