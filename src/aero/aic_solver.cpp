@@ -257,6 +257,17 @@ MatXc AicSolver::Solve(MatXc x) const {
   return x;
 }
 
+MatXc AicSolver::SolveOnCallingThread(MatXc x) const {
+  CheckRightHandSide(x, "SolveOnCallingThread");
+  const int n = static_cast<int>(lu_.rows());
+  const int m = static_cast<int>(x.cols());
+  if (m == 0) return x;
+  int info = 0;
+  zgetrs_("N", &n, &m, lu_.data(), &n, ipiv_.data(), x.data(), &n, &info, 1);
+  DLMF_ASSERT(info == 0, "zgetrs failed");
+  return x;
+}
+
 MatXc BoxForces(const Mesh& mesh, const MatXc& dcp) {
   if (dcp.rows() != mesh.size())
     throw InputError(fmt::format("BoxForces: dcp has {} rows, mesh has {} boxes", dcp.rows(),

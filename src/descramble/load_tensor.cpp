@@ -78,6 +78,41 @@ void StripSums(const std::vector<int>& boxes, const double* x, const double* phi
     out[static_cast<std::ptrdiff_t>(mu) * stride] = cplx(acc[2 * mu], acc[2 * mu + 1]);
 }
 
+/// Each component's boxes as runs [first, end) of consecutive mesh indices (whole panels).
+std::vector<std::vector<std::pair<int, int>>> ComponentBoxRuns(const StripModel& strips) {
+  const int n = strips.n_boxes();
+  std::vector<std::vector<std::pair<int, int>>> runs(strips.n_components());
+  for (int b = 0; b < n;) {
+    int e = b;
+    while (e < n && strips.box_component[e] == strips.box_component[b]) ++e;
+    runs[strips.box_component[b]].emplace_back(b, e);
+    b = e;
+  }
+  return runs;
+}
+
+/// For component m and rigid motion μ (entry 4 m + μ), the strip range [first, last + 1)
+/// that holds every strip of m with that motion (motions[s] = how many of h, α, β, δ strip s
+/// has); empty when none has it. StripModel keeps the strips component by component.
+std::vector<std::pair<int, int>> MotionStripRanges(const StripModel& strips,
+                                                   const std::vector<int>& motions) {
+  const int nc = strips.n_components();
+  std::vector<std::pair<int, int>> range(4 * static_cast<std::size_t>(nc), {0, 0});
+  std::vector<bool> seen(4 * static_cast<std::size_t>(nc), false), closed(nc, false);
+  for (int si = 0; si < strips.n_strips(); ++si) {
+    const int m = strips.strips[si].component;
+    if (si > 0 && strips.strips[si - 1].component != m) closed[strips.strips[si - 1].component] = true;
+    DLMF_ASSERT(!closed[m], "strips are not grouped by component");
+    for (int mu = 0; mu < motions[si]; ++mu) {
+      auto& [first, end] = range[4 * m + mu];
+      if (!seen[4 * m + mu]) first = si;
+      seen[4 * m + mu] = true;
+      end = si + 1;
+    }
+  }
+  return range;
+}
+
 }  // namespace
 
 LoadTensor ComputeLoadTensor(const aero::Mesh& mesh, const StripModel& strips,
@@ -146,99 +181,82 @@ LoadTensor ComputeLoadTensor(const aero::Mesh& mesh, const StripModel& strips,
           phi[0](b) * dj[0] + phi[1](b) * dj[1] + phi[2](b) * dj[2] + phi[3](b) * dj[3];
     }
 
-  // Each component's boxes as runs of consecutive mesh indices (whole panels), and its strips
-  // (StripModel keeps them component by component).
-  std::vector<std::vector<std::pair<int, int>>> runs(nc);
-  for (int b = 0; b < n;) {
-    int e = b;
-    while (e < n && strips.box_component[e] == strips.box_component[b]) ++e;
-    runs[strips.box_component[b]].emplace_back(b, e);
-    b = e;
-  }
-  std::vector<int> strip_begin(nc + 1, ns);  // component m's strips: [begin[m], begin[m+1])
-  for (int si = ns - 1; si >= 0; --si) strip_begin[strips.strips[si].component] = si;
-  for (int m = nc - 1; m >= 0; --m) strip_begin[m] = std::min(strip_begin[m], strip_begin[m + 1]);
-  for (int si = 0; si < ns; ++si)
-    DLMF_ASSERT(si >= strip_begin[strips.strips[si].component] &&
-                    si < strip_begin[strips.strips[si].component + 1],
-                "strips are not grouped by component");
+  const std::vector<std::vector<std::pair<int, int>>> runs = ComponentBoxRuns(strips);
+  const std::vector<std::pair<int, int>> motion_strips = MotionStripRanges(strips, strip_motions);
 
-  // The strips of component m that have motion μ: [first, last + 1) (h, α: all of them).
-  std::vector<std::pair<int, int>> motion_strips(4 * static_cast<std::size_t>(nc), {0, 0});
-  for (int m = 0; m < nc; ++m)
-    for (int mu = 0; mu < 4; ++mu) {
-      auto& [first, end] = motion_strips[4 * m + mu];
-      first = strip_begin[m + 1];
-      end = strip_begin[m];
-      for (int si = strip_begin[m]; si < strip_begin[m + 1]; ++si)
-        if (strip_motions[si] > mu) {
-          first = std::min(first, si);
-          end = si + 1;
-        }
-    }
-
-  // One block of functionals per member of the OpenMP team (every functional costs the same
-  // work; OpenBLAS single-threaded inside): a block writes only its functionals' (strip,
-  // load) entries of the tensor.
+  // The forward solve of the whole modes (for box_force_total) as one task and the
+  // functionals in blocks as the others, on one OpenMP team (OpenBLAS single-threaded
+  // inside): the solve keeps all its columns in one call, the blocks fill the other threads
+  // around it. A block writes only its functionals' (strip, load) entries of the tensor.
   const int team = std::max(1, std::min(solver.FactorThreads(), n_g / 8));
+  const int blocks = std::min(n_g, 4 * team);
+  // Loads of functionals [g0, g1) for every (component, motion).
+  auto block_loads = [&](int blk) {
+    const int g0 = n_g * blk / blocks, g1 = n_g * (blk + 1) / blocks, rows = g1 - g0;
+    MatXc loads(rows, nm);
+    auto store = [&](int m, int mu) {
+      for (int g = g0; g < g1; ++g) {
+        const auto [sg, r] = functionals[g];
+        cplx* out = &t(sg, m, r, mu, 0);
+        for (int j = 0; j < nm; ++j) out[j] = loads(g - g0, j);
+      }
+    };
+    // p(g − g0, 4 s + μ) = P_μ(s) of functional g, in real arithmetic (a product through
+    // std::complex neither vectorizes nor pipelines: it checks for NaN).
+    MatXc p = MatXc::Zero(rows, 4 * static_cast<Eigen::Index>(ns));
+    for (int g = g0; g < g1; ++g) {
+      const double* xg = reinterpret_cast<const double*>(x.col(g).data());
+      for (int si = 0; si < ns; ++si) {
+        cplx* out = &p(g - g0, 4 * si);
+        const std::vector<int>& boxes = strips.strips[si].boxes;
+        switch (strip_motions[si]) {
+          case 2: StripSums<2>(boxes, xg, phi_box.data(), out, rows); break;
+          case 3: StripSums<3>(boxes, xg, phi_box.data(), out, rows); break;
+          default: StripSums<4>(boxes, xg, phi_box.data(), out, rows); break;
+        }
+      }
+    }
+    // loads(g, j) = Σ_{s ∈ m} P_μ(s) d[s][μ][j]: complex times real, as one real product on
+    // p's interleaved (re, im) rows (the columns 4 s + μ of one μ are 4 columns apart).
+    const double one = 1.0, zero = 0.0;
+    const int two_rows = 2 * rows, lda = 8 * rows;
+    for (int m = 0; m < nc; ++m)
+      for (int mu = 0; mu < 4; ++mu) {
+        const auto [s0, s1] = motion_strips[4 * m + mu];
+        const int nsm = s1 - s0;
+        if (nsm <= 0) continue;  // no strip of m has this motion: its loads stay zero
+        const cplx* p_mu = p.data() + static_cast<std::ptrdiff_t>(4 * s0 + mu) * rows;
+        dgemm_("N", "N", &two_rows, &nm, &nsm, &one, reinterpret_cast<const double*>(p_mu),
+               &lda, dof[mu].data() + s0, &ns, &zero, reinterpret_cast<double*>(loads.data()),
+               &two_rows, 1, 1);
+        store(m, mu);
+      }
+    // Camber: loads(g, j) = Σ_{b ∈ m} X(b, g) camber(b, j), one product per run of boxes.
+    const cplx c_one(1.0);
+    for (int m = 0; m < nc; ++m) {
+      loads.setZero();
+      for (const auto& [b0, b1] : runs[m]) {
+        const int len = b1 - b0;
+        const cplx* x_run = x.data() + static_cast<std::ptrdiff_t>(g0) * n + b0;
+        zgemm_("T", "N", &rows, &nm, &len, &c_one, x_run, &n, camber.data() + b0, &n, &c_one,
+               loads.data(), &rows, 1, 1);
+      }
+      store(m, static_cast<int>(Motion::kCamber));
+    }
+  };
+  MatXc dcp_total;
   {
     const aero::ScopedBlasThreads single(1);
-#pragma omp parallel for num_threads(team) schedule(static, 1) if (team > 1)
-    for (int blk = 0; blk < team; ++blk) {
-      const int g0 = n_g * blk / team, g1 = n_g * (blk + 1) / team, rows = g1 - g0;
-      MatXc loads(rows, nm);
-      auto store = [&](int m, int mu) {
-        for (int g = g0; g < g1; ++g) {
-          const auto [sg, r] = functionals[g];
-          cplx* out = &t(sg, m, r, mu, 0);
-          for (int j = 0; j < nm; ++j) out[j] = loads(g - g0, j);
-        }
-      };
-      // p(g − g0, 4 s + μ) = P_μ(s) of functional g, in real arithmetic (a product through
-      // std::complex neither vectorizes nor pipelines: it checks for NaN).
-      MatXc p = MatXc::Zero(rows, 4 * static_cast<Eigen::Index>(ns));
-      for (int g = g0; g < g1; ++g) {
-        const double* xg = reinterpret_cast<const double*>(x.col(g).data());
-        for (int si = 0; si < ns; ++si) {
-          cplx* out = &p(g - g0, 4 * si);
-          const std::vector<int>& boxes = strips.strips[si].boxes;
-          switch (strip_motions[si]) {
-            case 2: StripSums<2>(boxes, xg, phi_box.data(), out, rows); break;
-            case 3: StripSums<3>(boxes, xg, phi_box.data(), out, rows); break;
-            default: StripSums<4>(boxes, xg, phi_box.data(), out, rows); break;
-          }
-        }
-      }
-      // loads(g, j) = Σ_{s ∈ m} P_μ(s) d[s][μ][j]: complex times real, as one real product on
-      // p's interleaved (re, im) rows (the columns 4 s + μ of one μ are 4 columns apart).
-      const double one = 1.0, zero = 0.0;
-      const int two_rows = 2 * rows, lda = 8 * rows;
-      for (int m = 0; m < nc; ++m)
-        for (int mu = 0; mu < 4; ++mu) {
-          const auto [s0, s1] = motion_strips[4 * m + mu];
-          const int nsm = s1 - s0;
-          if (nsm <= 0) continue;  // no strip of m has this motion: its loads stay zero
-          const cplx* p_mu = p.data() + static_cast<std::ptrdiff_t>(4 * s0 + mu) * rows;
-          dgemm_("N", "N", &two_rows, &nm, &nsm, &one, reinterpret_cast<const double*>(p_mu),
-                 &lda, dof[mu].data() + s0, &ns, &zero, reinterpret_cast<double*>(loads.data()),
-                 &two_rows, 1, 1);
-          store(m, mu);
-        }
-      // Camber: loads(g, j) = Σ_{b ∈ m} X(b, g) camber(b, j), one product per run of boxes.
-      const cplx c_one(1.0);
-      for (int m = 0; m < nc; ++m) {
-        loads.setZero();
-        for (const auto& [b0, b1] : runs[m]) {
-          const int len = b1 - b0;
-          const cplx* x_run = x.data() + static_cast<std::ptrdiff_t>(g0) * n + b0;
-          zgemm_("T", "N", &rows, &nm, &len, &c_one, x_run, &n, camber.data() + b0, &n, &c_one,
-                 loads.data(), &rows, 1, 1);
-        }
-        store(m, static_cast<int>(Motion::kCamber));
-      }
+#pragma omp parallel num_threads(team) if (team > 1)
+#pragma omp single
+    {
+#pragma omp task default(shared)
+      dcp_total = solver.SolveOnCallingThread(std::move(w_total));
+#pragma omp taskloop grainsize(1) default(shared)
+      for (int blk = 0; blk < blocks; ++blk) block_loads(blk);
     }
   }
-  t.box_force_total = aero::BoxForces(mesh, solver.Solve(std::move(w_total)));
+  t.box_force_total = aero::BoxForces(mesh, dcp_total);
   return t;
 }
 

@@ -57,6 +57,10 @@ class AicSolver {
   /// ΔCp = D⁻¹ rhs for every column of rhs (rhs.rows() must equal size()). rhs by value:
   /// pass an rvalue (std::move) and the solve runs in its storage, no fresh N × m buffer.
   MatXc Solve(MatXc rhs) const;
+  /// The same solve, all columns in one zgetrs on the calling thread with the BLAS threads as
+  /// they are: for a caller that runs it as one task of its own OpenMP team, OpenBLAS set to
+  /// one thread (the load tensor overlaps it with its strip sums).
+  MatXc SolveOnCallingThread(MatXc rhs) const;
   /// X = D⁻ᵀ rhs (plain transpose, no conjugate), same factors: the adjoint solve. A linear
   /// functional of the pressures gᵀ ΔCp equals (D⁻ᵀ g)ᵀ w for every downwash w, so a few
   /// functionals of many right-hand sides cost one solve per functional. The Uᵀ half runs
