@@ -238,7 +238,9 @@ MatXc AicSolver::Solve(MatXc x) const {
   const int n = static_cast<int>(lu_.rows());
   const int m = static_cast<int>(x.cols());
   if (m == 0) return x;
-  constexpr int kMinColumnsPerThread = 8;
+  // 4 columns a thread already beat OpenBLAS's own threads: BAH's 10-mode Q_hh took 4.9-5.0
+  // instead of 6.2-6.3 ms with 2 blocks of 5 on the team (benchmarks/README.md).
+  constexpr int kMinColumnsPerThread = 4;
   const int team = std::min(TeamSize(blas_threads_), m / kMinColumnsPerThread);
   std::atomic<int> failed{0};
   auto block = [&](int c0, int nrhs) {

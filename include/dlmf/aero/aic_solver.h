@@ -11,9 +11,9 @@
 // Box forces per unit dynamic pressure: F_j = ΔCp_j A_j along n_j at the force point
 // (1/4 chord, mid-span), in the deck's area units.
 // Threads: the BLAS thread count used by zgetrf/zgetrs is set from Options::blas_threads
-// (0 = leave the BLAS default) — OpenBLAS's own pool. The blocked LU and solves of 16 or
-// more right-hand sides instead run an OpenMP team of that many threads (0 = the BLAS
-// default count), column blocks side by side, with OpenBLAS set to one thread meanwhile, so
+// (0 = leave the BLAS default) — OpenBLAS's own pool. The blocked LU and solves of at least
+// 4 right-hand sides per thread (8 transposed) instead run an OpenMP team of that many
+// threads (0 = the BLAS default count), column blocks side by side, with OpenBLAS set to one thread meanwhile, so
 // the two pools never oversubscribe the cores. The factors do not depend on the team; a
 // solve's columns do to round-off only (which columns share a BLAS call changes its kernel
 // edges: under 1e-15 relative between 1 and 2 threads).

@@ -267,6 +267,47 @@ TEST(AicSolver, TransposedSolveIsTheAdjointOfTheSolve) {
   }
 }
 
+TEST(AicSolver, TransposedSolveOverManyPanelsAndTeamSizes) {
+  // 300 unknowns = 7 row panels of the Uᵀ half, 61 columns joining at panels 0-6, sorted
+  // (solved in place) and unsorted (sorted copy), with 1 and 2 threads (the columns dealt
+  // out differently). Backward-stable: residual 1e-12. Between team sizes only the BLAS
+  // calls' column counts differ, so the solutions differ by round-off times the condition
+  // number: within 100 eps / rcond relative (measured 1.8e-14 at rcond 5.5e-5). Sorted and
+  // unsorted input give the same bits (the same dealt-out order).
+  const int n = 300;
+  MatXc d = RandomMatrix(n, n, 31);
+  d.diagonal().array() += cplx(8.0, 1.0);
+  MatXc g = RandomMatrix(n, 61, 32);
+  for (int c = 0; c < g.cols(); ++c) g.col(c).head((c * 97) % n).setZero();
+  std::vector<int> lead(g.cols());
+  for (int c = 0; c < g.cols(); ++c) lead[c] = (c * 97) % n;
+  std::vector<int> order(g.cols());
+  for (int c = 0; c < g.cols(); ++c) order[c] = c;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return lead[a] < lead[b]; });
+  MatXc sorted(n, g.cols());
+  for (int c = 0; c < g.cols(); ++c) sorted.col(c) = g.col(order[c]);
+  MatXc x_team[2];
+  double rcond = 0.0;
+  for (int threads : {1, 2}) {
+    AicSolverOptions so;
+    so.blas_threads = threads;
+    const AicSolver solver(d, so);
+    const MatXc x = solver.SolveTransposed(g), xs = solver.SolveTransposed(sorted);
+    EXPECT_LE(Residual(MatXc(d.transpose()), x, g), 1e-12) << threads << " threads";
+    EXPECT_LE(Residual(MatXc(d.transpose()), xs, sorted), 1e-12) << threads << " threads";
+    for (int c = 0; c < g.cols(); ++c)
+      EXPECT_EQ((xs.col(c) - x.col(order[c])).cwiseAbs().maxCoeff(), 0.0);
+    x_team[threads - 1] = x;
+    rcond = solver.RcondEstimate();
+  }
+  const double eps = std::numeric_limits<double>::epsilon();
+  EXPECT_LE((x_team[0] - x_team[1]).cwiseAbs().maxCoeff() / x_team[0].cwiseAbs().maxCoeff(),
+            100 * eps / rcond);
+  std::printf("transposed solve, 1 vs 2 threads: %.2e relative, rcond %.2e\n",
+              (x_team[0] - x_team[1]).cwiseAbs().maxCoeff() / x_team[0].cwiseAbs().maxCoeff(),
+              rcond);
+}
+
 TEST(BlockedLu, CopyingAndMovingConstructorsGiveTheSameSolver) {
   // AicSolver(const MatXc&) copies D (parallel first touch), AicSolver(MatXc&&) factors in
   // place; both must give the same bits, the same 1-norm and so the same condition estimate.
