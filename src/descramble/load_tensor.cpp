@@ -59,20 +59,18 @@ MatXc FunctionalColumns(const aero::Mesh& mesh, const StripModel& strips,
   return gt;
 }
 
-/// out[μ·stride] = Σ_{b ∈ boxes} x_b φ_μ(b) for μ < kMotions, x and φ as (re, im) pairs (φ
-/// packed 4 motions per box), in real arithmetic: a product through std::complex neither
-/// vectorizes nor pipelines (it checks for NaN).
+/// out[μ·stride] = Σ_{b ∈ boxes} x_b φ_μ(b) for μ < kMotions, x as (re, im) pairs and φ
+/// packed per box as 4 motions' (re, im) then 4 motions' (−im, re): x φ = re(x) (φr, φi) +
+/// im(x) (−φi, φr), two multiply-adds on 2·kMotions contiguous doubles (they vectorize; a
+/// product through std::complex does not: it checks for NaN).
 template <int kMotions>
 void StripSums(const std::vector<int>& boxes, const double* x, const double* phi, cplx* out,
                int stride) {
   double acc[2 * kMotions] = {};
   for (int b : boxes) {
     const double xr = x[2 * b], xi = x[2 * b + 1];
-    const double* f = phi + 8 * static_cast<std::size_t>(b);
-    for (int mu = 0; mu < kMotions; ++mu) {
-      acc[2 * mu] += xr * f[2 * mu] - xi * f[2 * mu + 1];
-      acc[2 * mu + 1] += xr * f[2 * mu + 1] + xi * f[2 * mu];
-    }
+    const double* f = phi + 16 * static_cast<std::size_t>(b);
+    for (int q = 0; q < 2 * kMotions; ++q) acc[q] += xr * f[q] + xi * f[8 + q];
   }
   for (int mu = 0; mu < kMotions; ++mu)
     out[static_cast<std::ptrdiff_t>(mu) * stride] = cplx(acc[2 * mu], acc[2 * mu + 1]);
@@ -155,13 +153,16 @@ LoadTensor ComputeLoadTensor(const aero::Mesh& mesh, const StripModel& strips,
     phi[mu] =
         gaf::Downwash(mesh, MotionPart(mesh, strips, unit, static_cast<Motion>(mu)), k).col(0);
   const MatXc camber = gaf::Downwash(mesh, MotionPart(mesh, strips, d, Motion::kCamber), k);
-  // φ_μ(b) packed box by box as (re, im) for μ = 0..3, and d[s][μ][j] per motion as an
-  // n_strips × n_modes matrix.
-  std::vector<double> phi_box(8 * static_cast<std::size_t>(n));
+  // φ_μ(b) packed box by box for StripSums, and d[s][μ][j] per motion as an n_strips ×
+  // n_modes matrix.
+  std::vector<double> phi_box(16 * static_cast<std::size_t>(n));  // layout of StripSums
   for (int b = 0; b < n; ++b)
     for (int mu = 0; mu < 4; ++mu) {
-      phi_box[8 * b + 2 * mu] = phi[mu](b).real();
-      phi_box[8 * b + 2 * mu + 1] = phi[mu](b).imag();
+      double* f = &phi_box[16 * static_cast<std::size_t>(b)];
+      f[2 * mu] = phi[mu](b).real();
+      f[2 * mu + 1] = phi[mu](b).imag();
+      f[8 + 2 * mu] = -phi[mu](b).imag();
+      f[8 + 2 * mu + 1] = phi[mu](b).real();
     }
   std::vector<MatX> dof(4, MatX(ns, nm));
   for (int mu = 0; mu < 4; ++mu)
