@@ -6,7 +6,9 @@
 #include <limits>
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/LU>
+#include <vector>
+
+#include "dlmf/common/lapack.h"
 
 namespace dlmf::flutter::detail {
 
@@ -66,7 +68,12 @@ bool RefineEigenpair(const MatX& M, const MatXc& K, const MatX& B, double real_t
   cplx p = e.p;
   VecXc u = e.u, mu(n), bu(n), rhs(n + 1);
   MatXc J(n + 1, n + 1);
-  Eigen::PartialPivLU<MatXc> lu(n + 1);
+  // LAPACK's LU (zgetrf/zgetrs, pivots by |re| + |im|): Eigen's PartialPivLU ranks pivots by
+  // |z| through hypot, a third of its time; zgetrf is 2.7-4× faster on these 11-61 square
+  // matrices and runs on one thread below 100² (OpenBLAS), so it is safe inside the study's
+  // parallel case loop.
+  const int order = static_cast<int>(n + 1), one_rhs = 1;
+  std::vector<int> ipiv(order);
   double last_step = std::numeric_limits<double>::infinity();
   bool converged = false;
   for (int step = 0; step < max_steps && !converged; ++step) {
@@ -80,9 +87,12 @@ bool RefineEigenpair(const MatX& M, const MatXc& K, const MatX& B, double real_t
     J.col(n).head(n) = (2.0 * p) * mu + bu;
     J.row(n).head(n) = w.adjoint();
     J(n, n) = 0.0;
-    lu.compute(J);
-    const VecXc dx = lu.solve(rhs);
-    if (!dx.allFinite()) return false;
+    int info = 0;
+    zgetrf_(&order, &order, J.data(), &order, ipiv.data(), &info);
+    if (info != 0) return false;  // exactly singular bordered matrix: no Newton step
+    VecXc dx = rhs;
+    zgetrs_("N", &order, &one_rhs, J.data(), &order, ipiv.data(), dx.data(), &order, &info, 1);
+    if (info != 0 || !dx.allFinite()) return false;
     u += dx.head(n);
     p += dx(n);
     // Converged at 1e-12, or at 1e-8 once the steps shrink quadratically (the next step
