@@ -267,17 +267,34 @@ StudyResult RunStudy(const study::StudySpec& spec, const StudyOptions& options) 
   }
   if (spec.vg_plots == study::VgPlots::kNone) return r;
   fs::create_directories(out / "vg");
-  for (int ci = 0; ci < nc; ++ci) {
+  // One gnuplot process per (case, model), side by side (each ~0.2 s, mostly its own start-up
+  // and the cairo rendering: 48 of them took 8.6 s one after the other); messages and the file
+  // list are gathered in (case, model) order after the loop, an error rethrown there.
+  const int jobs = nc * nm;
+  std::vector<flutter::PlotOutcome> plots(jobs);
+  std::vector<std::string> errors(jobs);
+  const int plot_threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic, 1) num_threads(plot_threads)
+  for (int job = 0; job < jobs; ++job) {
+    const int ci = job / nm, mi = job % nm;
     if (spec.vg_plots == study::VgPlots::kReference && ci != r.table.reference_case) continue;
-    for (int mi = 0; mi < nm; ++mi) {
+    try {
       flutter::PlotOptions po;
       po.title = fmt::format("{} — {}", spec.models[mi].name, spec.cases[ci].name);
-      const auto res = flutter::WriteVgPlots(
+      plots[job] = flutter::WriteVgPlots(
           (out / "vg" / (Slug(spec.models[mi].name) + "__" + Slug(spec.cases[ci].name))).string(),
           r.flutter[ci][mi], po);
-      if (!res.ok) Progress(options, "plot: " + res.message);
-      r.files.insert(r.files.end(), res.files.begin(), res.files.end());
+    } catch (const std::exception& e) {
+      errors[job] = e.what();
     }
+  }
+  for (const auto& e : errors)
+    if (!e.empty()) throw InputError(e);
+  for (int job = 0; job < jobs; ++job) {
+    const flutter::PlotOutcome& res = plots[job];
+    if (res.files.empty()) continue;  // not drawn (reference-only plots)
+    if (!res.ok) Progress(options, "plot: " + res.message);
+    r.files.insert(r.files.end(), res.files.begin(), res.files.end());
   }
   return r;
 }
