@@ -185,7 +185,9 @@ TEST(DiscreteModels, Rbe3WeightedAverage) {
   e.where = Where(9);
   d.rbe3[9] = e;
   for (int g = 1; g <= 4; ++g) d.cmass2[g] = Mass(g, 1.0, g, 3);
-  const FeModel m = BuildFeModel(d, FeOptions{.auto_spc = false});
+  FeOptions no_auto_spc;
+  no_auto_spc.auto_spc = false;
+  const FeModel m = BuildFeModel(d, no_auto_spc);
   auto col = [&](int grid, int comp) {
     const int g = 6 * m.grid_index.at(grid) + comp - 1;
     for (int j = 0; j < m.n_f(); ++j)
