@@ -154,6 +154,9 @@ StudyCaseResults SolveStudyCases(const study::StudySpec& spec,
   // its own slot; an input error of any case is rethrown after the loop.
   std::vector<std::string> errors(static_cast<std::size_t>(nc) * nm);
   const int jobs = nc * nm;
+  // The flutter solutions' BLAS/LAPACK calls (the PK Newton step's zgetrf) single-threaded:
+  // the cases are the parallelism, OpenBLAS's own pool must not start inside them.
+  const aero::ScopedBlasThreads single_blas(1);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads > 0 ? threads : omp_get_max_threads())
   for (int job = 0; job < jobs; ++job) {
     const int mi = job / nc, ci = job % nc;
