@@ -233,6 +233,16 @@ MatXc AicSolver::SolveTransposed(MatXc rhs) const {
   return rhs;
 }
 
+namespace {
+/// zgetrs('N') on nrhs contiguous columns at b (leading dimension n); returns INFO.
+int ForwardSolveColumns(const MatXc& lu, const int* ipiv, cplx* b, int nrhs) {
+  const int n = static_cast<int>(lu.rows());
+  int info = 0;
+  zgetrs_("N", &n, &nrhs, lu.data(), &n, ipiv, b, &n, &info, 1);
+  return info;
+}
+}  // namespace
+
 MatXc AicSolver::Solve(MatXc x) const {
   CheckRightHandSide(x, "Solve");
   const int n = static_cast<int>(lu_.rows());
@@ -244,10 +254,9 @@ MatXc AicSolver::Solve(MatXc x) const {
   const int team = std::min(TeamSize(blas_threads_), m / kMinColumnsPerThread);
   std::atomic<int> failed{0};
   auto block = [&](int c0, int nrhs) {
-    int info = 0;
-    zgetrs_("N", &n, &nrhs, lu_.data(), &n, ipiv_.data(),
-            x.data() + static_cast<std::ptrdiff_t>(c0) * n, &n, &info, 1);
-    if (info != 0) failed = 1;
+    if (ForwardSolveColumns(lu_, ipiv_.data(), x.data() + static_cast<std::ptrdiff_t>(c0) * n,
+                            nrhs) != 0)
+      failed = 1;
   };
   if (team > 1) {
     ForEachColumnBlock(m, team, team, block);
@@ -261,11 +270,8 @@ MatXc AicSolver::Solve(MatXc x) const {
 
 MatXc AicSolver::SolveOnCallingThread(MatXc x) const {
   CheckRightHandSide(x, "SolveOnCallingThread");
-  const int n = static_cast<int>(lu_.rows());
   const int m = static_cast<int>(x.cols());
-  if (m == 0) return x;
-  int info = 0;
-  zgetrs_("N", &n, &m, lu_.data(), &n, ipiv_.data(), x.data(), &n, &info, 1);
+  const int info = m > 0 ? ForwardSolveColumns(lu_, ipiv_.data(), x.data(), m) : 0;
   DLMF_ASSERT(info == 0, "zgetrs failed");
   return x;
 }
