@@ -20,12 +20,44 @@ void PrintWarnings(const std::vector<Diagnostic>& warnings) {
   for (const auto& w : warnings) std::fprintf(stderr, "%s\n", w.Format().c_str());
 }
 
+void PrintWarning(const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); }
+
+bdf::Deck ReadDeckFor(const std::string& path, const bdf::SupportScope& scope) {
+  bdf::Deck deck = bdf::ReadDeck(path);
+  PrintWarnings(deck.warnings);
+  for (const auto& n : bdf::CheckSupported(deck, scope).notices) PrintWarning(n);
+  return deck;
+}
+
+bdf::SupportScope AeroOnlyScope(bool allow_unsupported) {
+  bdf::SupportScope s;
+  s.structure = false;
+  s.flutter = false;
+  s.allow_unsupported = allow_unsupported;
+  return s;
+}
+
+bdf::SupportScope StructureOnlyScope(bool allow_unsupported) {
+  bdf::SupportScope s;
+  s.aero = false;
+  s.flutter = false;
+  s.allow_unsupported = allow_unsupported;
+  return s;
+}
+
+void AddAllowUnsupportedFlag(CLI::App* sub, bool& flag) {
+  sub->add_flag("--allow-unsupported", flag,
+                "go on when the deck holds cards or options that would change Nastran's answer "
+                "and are not implemented (each is then a warning, also written into the outputs)");
+}
+
 namespace {
 
 struct MeshCommandOptions {
   std::string deck;
   std::string out_dir = "out";
   bool no_plot = false;
+  bool allow_unsupported = false;
 };
 
 struct AicCommandOptions {
@@ -36,17 +68,17 @@ struct AicCommandOptions {
   std::string series = "laschka";
   std::string out;
   int threads = 0;
+  bool allow_unsupported = false;
 };
 
-aero::AeroModel ReadAeroModel(const std::string& path) {
-  const bdf::Deck deck = bdf::ReadDeck(path);
-  PrintWarnings(deck.warnings);
+aero::AeroModel ReadAeroModel(const std::string& path, bool allow_unsupported) {
+  const bdf::Deck deck = ReadDeckFor(path, AeroOnlyScope(allow_unsupported));
   const model::Frames frames = model::Frames::Build(deck);
   return aero::BuildAeroModel(deck, frames);
 }
 
 void RunMesh(const MeshCommandOptions& o) {
-  const aero::AeroModel m = ReadAeroModel(o.deck);
+  const aero::AeroModel m = ReadAeroModel(o.deck, o.allow_unsupported);
   std::printf("%s", aero::SummarizeAeroModel(m).c_str());
   if (o.no_plot) return;
   report::MeshPlotOptions po;
@@ -60,7 +92,7 @@ void RunMesh(const MeshCommandOptions& o) {
 }
 
 void RunAic(const AicCommandOptions& o) {
-  const aero::AeroModel m = ReadAeroModel(o.deck);
+  const aero::AeroModel m = ReadAeroModel(o.deck, o.allow_unsupported);
   aero::AicOptions ao;
   ao.mach = o.mach;
   ao.k = o.k;
@@ -93,6 +125,7 @@ void AddMeshCommand(CLI::App& app) {
   sub->add_option("deck", opts->deck, "Nastran input file")->required()->check(CLI::ExistingFile);
   sub->add_option("--out", opts->out_dir, "output folder for the picture")->capture_default_str();
   sub->add_flag("--no-plot", opts->no_plot, "summary only");
+  AddAllowUnsupportedFlag(sub, opts->allow_unsupported);
   sub->callback([opts] { RunMesh(*opts); });
 }
 
@@ -110,6 +143,7 @@ void AddAicCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--out", opts->out, "output file: .npy (complex128) or .op4 (matrix AJJ)")->required();
   sub->add_option("--threads", opts->threads, "OpenMP threads (0 = default)");
+  AddAllowUnsupportedFlag(sub, opts->allow_unsupported);
   sub->callback([opts] { RunAic(*opts); });
 }
 

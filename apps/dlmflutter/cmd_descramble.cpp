@@ -40,11 +40,16 @@ struct StripsCommandOptions {
   int mode = 1;
   double mach = -1, k = -1;
   std::string factors, component, load = "L";
+  bool allow_unsupported = false;
 };
 
 // The strip loads of one mode at one (M, k): one AIC, the load tensor, CSV and plots.
 void RunStripLoads(const StripsCommandOptions& o) {
   solution::Sol145Options so;
+  so.warn = PrintWarning;
+  so.allow_unsupported = o.allow_unsupported;
+  so.descrambled_path = true;
+  so.solve_flutter = false;
   const solution::ModalAero ma = solution::PrepareModalAero(o.deck, so);
   descramble::StripOptions sto;
   sto.reference_fraction = o.reference_fraction;
@@ -94,8 +99,7 @@ void RunStripLoads(const StripsCommandOptions& o) {
 
 void RunStrips(const StripsCommandOptions& o) {
   if (o.loads) return RunStripLoads(o);
-  const bdf::Deck deck = bdf::ReadDeck(o.deck);
-  PrintWarnings(deck.warnings);
+  const bdf::Deck deck = ReadDeckFor(o.deck, AeroOnlyScope(o.allow_unsupported));
   const auto am = aero::BuildAeroModel(deck, model::Frames::Build(deck));
   descramble::StripOptions so;
   so.reference_fraction = o.reference_fraction;
@@ -127,6 +131,7 @@ void AddStripsCommand(CLI::App& app) {
   sub->add_option("--factors", opts->factors, "with --loads: factor table CSV (default: all 1)");
   sub->add_option("--component", opts->component, "with --loads: receiving component (default: all)");
   sub->add_option("--load", opts->load, "with --loads: L, M, T or Q")->capture_default_str();
+  AddAllowUnsupportedFlag(sub, opts->allow_unsupported);
   sub->callback([opts] { RunStrips(*opts); });
 }
 

@@ -41,11 +41,11 @@ struct ModesCommandOptions {
   std::string deck;
   std::string out_dir = "out";
   bool no_plot = false;
+  bool allow_unsupported = false;
 };
 
 void RunModes(const ModesCommandOptions& o) {
-  const bdf::Deck deck = bdf::ReadDeck(o.deck);
-  PrintWarnings(deck.warnings);
+  const bdf::Deck deck = ReadDeckFor(o.deck, StructureOnlyScope(o.allow_unsupported));
   const auto nm = structure::SolveNormalModes(deck);
   PrintWarnings(nm.warnings);
   std::printf("%s\n", structure::FormatGpwg(structure::ComputeGpwg(nm.fe)).c_str());
@@ -71,6 +71,7 @@ struct GafCommandOptions {
   std::string series = "laschka";
   int threads = 0;
   bool quiet = false;
+  bool allow_unsupported = false;
 };
 
 // The SOL 145 pipeline up to Q_hh (modes with PARAM LMODES, splines, DLM), then OP4.
@@ -80,6 +81,8 @@ void RunGaf(const GafCommandOptions& o) {
   so.series = SeriesFromString(o.series);
   so.threads = o.threads;
   so.solve_flutter = false;
+  so.warn = PrintWarning;
+  so.allow_unsupported = o.allow_unsupported;
   if (!o.quiet) so.progress = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
   const auto r = solution::RunSol145(o.deck, so);
   std::vector<io::NamedMatrix> mats;
@@ -96,9 +99,11 @@ struct RunCommandOptions {
   std::string series = "laschka";
   std::string qhh;
   std::string modes;
+  bool modes_mass_normalized = false;
   int threads = 0;
   bool quiet = false;
   bool no_plot = false;
+  bool allow_unsupported = false;
 };
 
 void RunRun(const RunCommandOptions& o) {
@@ -110,6 +115,9 @@ void RunRun(const RunCommandOptions& o) {
   so.plots = !o.no_plot;
   if (!o.qhh.empty()) so.qhh_op4 = o.qhh;
   if (!o.modes.empty()) so.modes_file = o.modes;
+  so.modes_mass_normalized = o.modes_mass_normalized;
+  so.warn = PrintWarning;
+  so.allow_unsupported = o.allow_unsupported;
   if (!o.quiet) so.progress = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
   const auto r = solution::RunSol145(o.deck, so);
   std::printf("%s", solution::FormatCriticalSummary(r).c_str());
@@ -124,6 +132,7 @@ void AddModesCommand(CLI::App& app) {
   sub->add_option("deck", opts->deck, "Nastran input file")->required()->check(CLI::ExistingFile);
   sub->add_option("--out", opts->out_dir, "output folder")->capture_default_str();
   sub->add_flag("--no-plot", opts->no_plot, "no mode shape pictures");
+  AddAllowUnsupportedFlag(sub, opts->allow_unsupported);
   sub->callback([opts] { RunModes(*opts); });
 }
 
@@ -134,7 +143,8 @@ void AddGafCommand(CLI::App& app) {
   sub->add_option("--out", opts->out, "output OP4 file")->required();
   AddSchemeOptions(sub, opts->scheme, opts->series);
   sub->add_option("--threads", opts->threads, "OpenMP threads (0 = default)");
-  sub->add_flag("--quiet", opts->quiet, "no progress on stderr");
+  sub->add_flag("--quiet", opts->quiet, "no progress on stderr (warnings are still printed)");
+  AddAllowUnsupportedFlag(sub, opts->allow_unsupported);
   sub->callback([opts] { RunGaf(*opts); });
 }
 
@@ -146,11 +156,15 @@ void AddRunCommand(CLI::App& app) {
   AddSchemeOptions(sub, opts->scheme, opts->series);
   sub->add_option("--qhh", opts->qhh, "use Nastran's QHH from this OP4 instead of computing it")
       ->check(CLI::ExistingFile);
-  sub->add_option("--modes", opts->modes, "import modes from a punch (.pch) or .f06 file")
+  sub->add_option("--modes", opts->modes, "import modes from a punch (.pch), .f06 or OP2 (.op2) file")
       ->check(CLI::ExistingFile);
+  sub->add_flag("--modes-mass-normalized", opts->modes_mass_normalized,
+                "with --modes: the modes are mass-normalized; unit generalized masses where the "
+                "file has none (punch)");
   sub->add_option("--threads", opts->threads, "OpenMP threads (0 = default)");
-  sub->add_flag("--quiet", opts->quiet, "no progress on stderr");
+  sub->add_flag("--quiet", opts->quiet, "no progress on stderr (warnings are still printed)");
   sub->add_flag("--no-plot", opts->no_plot, "no pictures");
+  AddAllowUnsupportedFlag(sub, opts->allow_unsupported);
   sub->callback([opts] { RunRun(*opts); });
 }
 

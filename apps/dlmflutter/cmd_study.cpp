@@ -19,7 +19,7 @@ namespace {
 struct StudyCommandOptions {
   std::string file;
   std::string out_dir = "out/study";
-  bool quiet = false, no_plots = false;
+  bool quiet = false, no_plots = false, allow_unsupported = false;
 };
 
 void RunStudyCommand(const StudyCommandOptions& o) {
@@ -28,6 +28,8 @@ void RunStudyCommand(const StudyCommandOptions& o) {
   so.out_dir = o.out_dir;
   so.plots = !o.no_plots;
   if (!o.quiet) so.progress = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
+  so.warn = PrintWarning;
+  so.allow_unsupported = o.allow_unsupported;
   const auto r = solution::RunStudy(spec, so);
   std::printf("%s", study::FormatStudyTable(r.table).c_str());
   double aero = 0;
@@ -41,11 +43,11 @@ struct DeriveCommandOptions {
   std::string deck, target, out = "factors.csv";
   double mach = -1;
   double reference_fraction = 0.25;
+  bool allow_unsupported = false;
 };
 
 void RunDerive(const DeriveCommandOptions& o) {
-  const bdf::Deck deck = bdf::ReadDeck(o.deck);
-  PrintWarnings(deck.warnings);
+  const bdf::Deck deck = ReadDeckFor(o.deck, AeroOnlyScope(o.allow_unsupported));
   const auto am = aero::BuildAeroModel(deck, model::Frames::Build(deck));
   descramble::StripOptions so;
   so.reference_fraction = o.reference_fraction;
@@ -78,6 +80,7 @@ void AddStudyCommand(CLI::App& app) {
   sub->add_option("--out", opts->out_dir, "output folder")->capture_default_str();
   sub->add_flag("--quiet", opts->quiet, "no progress on stderr");
   sub->add_flag("--no-plots", opts->no_plots, "tables only");
+  AddAllowUnsupportedFlag(sub, opts->allow_unsupported);
   sub->callback([opts] { RunStudyCommand(*opts); });
 }
 
@@ -92,6 +95,7 @@ void AddFactorsCommand(CLI::App& app) {
   sub->add_option("--mach", opts->mach, "Mach number (default: the first MKAERO Mach)");
   sub->add_option("--reference", opts->reference_fraction, "reference axis as a chord fraction")
       ->capture_default_str();
+  AddAllowUnsupportedFlag(sub, opts->allow_unsupported);
   sub->callback([opts] { RunDerive(*opts); });
 }
 

@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "dlmf/bdf/catalogue.h"
 #include "dlmf/common/error.h"
 
 namespace dlmf::cli {
@@ -21,5 +22,18 @@ void AddFactorsCommand(CLI::App& app);
 
 /// Prints warnings of a deck read to stderr (unsupported cards etc.).
 void PrintWarnings(const std::vector<dlmf::Diagnostic>& warnings);
+/// One warning line to stderr (printed with or without --quiet).
+void PrintWarning(const std::string& line);
+
+/// Reads a deck for a command whose stages are `scope`: the reader's warnings and the
+/// catalogue's notices go to stderr; unsupported physics in scope stops the command
+/// (InputError) unless scope.allow_unsupported (dlmf/bdf/catalogue.h).
+bdf::Deck ReadDeckFor(const std::string& path, const bdf::SupportScope& scope);
+/// The scope of the commands that only build the aerodynamic mesh (mesh, aic, strips, factors).
+bdf::SupportScope AeroOnlyScope(bool allow_unsupported);
+/// The scope of `modes` (the structure only).
+bdf::SupportScope StructureOnlyScope(bool allow_unsupported);
+/// --allow-unsupported on a subcommand.
+void AddAllowUnsupportedFlag(CLI::App* sub, bool& flag);
 
 }  // namespace dlmf::cli

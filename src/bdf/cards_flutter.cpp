@@ -165,6 +165,15 @@ void AssembleDmi(DeckBuilder& b) {
       h.Error(7, "M", "matrix too large (M x N > 5e7 terms)");
     if (!h.ok()) continue;
     bool complex = d.tin >= 3;
+    // FORM 3 (diagonal): the header gives N = 1 and the one column holds the diagonal (MSC QRG
+    // DMI, FORM table); the matrix itself is M x M. N = M is accepted too.
+    const bool diagonal = d.form == 3;
+    if (diagonal && d.cols != 1 && d.cols != d.rows) {
+      h.Error(8, "N", "expected N = 1 (or N = M) for a diagonal matrix (FORM 3)");
+      continue;
+    }
+    const int stored_cols = diagonal ? 1 : d.cols;
+    if (diagonal) d.cols = d.rows;
     d.values = MatXc::Zero(d.rows, d.cols);
     if (d.form == 8) d.values = MatXc::Identity(d.rows, d.cols);
     bool ok = true;
@@ -173,14 +182,50 @@ void AssembleDmi(DeckBuilder& b) {
       CardView v(*r, b.diags, false);
       v.SetLabel("DMI " + name);
       int j = PositiveInt(v, 2, "J");
-      if (v.ok() && j > d.cols) v.Error(2, "J", "column beyond N = " + std::to_string(d.cols));
+      if (v.ok() && j > stored_cols)
+        v.Error(2, "J", "column beyond N = " + std::to_string(stored_cols) +
+                            (diagonal ? " (FORM 3: the diagonal is column 1)" : ""));
       int row = -1;
+      bool have_value = false;
+      cplx last(0.0);
       int n = v.size();
+      auto put = [&](int field, int ri, cplx value) {
+        if (ri > d.rows) {
+          v.Error(field, "A(I,J)", "row " + std::to_string(ri) + " beyond M = " + std::to_string(d.rows));
+          return false;
+        }
+        d.values(ri - 1, diagonal ? ri - 1 : j - 1) = value;
+        return true;
+      };
       for (int i = 3; i < n && v.ok(); ++i) {
         if (v.Blank(i)) continue;
         FieldKind k = v.Kind(i);
         if (k == FieldKind::kInteger) {
           row = PositiveInt(v, i, "Ii");
+          have_value = false;
+          continue;
+        }
+        if (k == FieldKind::kString && Upper(v.Text(i)) == "THRU") {
+          // "Ii A(Ii,J) THRU Ik": the last value repeated through row Ik (MSC QRG DMI; the
+          // same rule in pyNastran's DMI reader).
+          if (!have_value) {
+            v.Error(i, "THRU", "expected a value before THRU (Ii A(Ii,J) THRU Ik)");
+            break;
+          }
+          const int end = PositiveInt(v, i + 1, "Ik");
+          if (!v.ok()) break;
+          if (end < row - 1) {
+            v.Error(i + 1, "Ik", "expected a row >= " + std::to_string(row - 1) + " after THRU");
+            break;
+          }
+          if (end > d.rows) {
+            v.Error(i + 1, "Ik", "row " + std::to_string(end) + " beyond M = " + std::to_string(d.rows));
+            break;
+          }
+          for (int ri = row; ri <= end; ++ri) put(i + 1, ri, last);
+          ++i;
+          row = -1;  // a row number must start the next run
+          have_value = false;
           continue;
         }
         if (row < 0) {
@@ -193,13 +238,9 @@ void AssembleDmi(DeckBuilder& b) {
           im = v.Real(i + 1, "A(I,J) imaginary");
           ++i;
         }
-        int ri = row, ci = j;
-        if (d.form == 3) ci = row;  // diagonal matrix: one column holding the diagonal
-        if (ri > d.rows || ci > d.cols) {
-          v.Error(i, "A(I,J)", "row " + std::to_string(ri) + " beyond M = " + std::to_string(d.rows));
-          break;
-        }
-        if (v.ok()) d.values(ri - 1, ci - 1) = cplx(re, im);
+        if (!v.ok() || !put(i, row, cplx(re, im))) break;
+        last = cplx(re, im);
+        have_value = true;
         ++row;
       }
       ok = ok && v.ok();

@@ -88,7 +88,20 @@ void ReadMat1(CardView& c, DeckBuilder& b) {
     } else {
       m.g = *g;  // G alone: E = NU = 0
     }
-    if (nu && (*nu <= -1.0 || *nu > 0.5)) c.Error(4, "NU", "expected -1.0 < NU <= 0.5");
+    // MSC QRG MAT1 remarks: all three given are used as given; MSC warns (and so do we) when
+    // NU is outside [0, 0.5] or E, G, NU are not consistent within 1 %. NU <= -1 would make the
+    // computed G or E infinite or negative, so it is an error where it is used to compute one.
+    if (nu && *nu <= -1.0 && !(e && g)) {
+      c.Error(4, "NU", "expected NU > -1.0 (G = E/(2(1+NU)))");
+    } else if (nu && (*nu < 0.0 || *nu > 0.5)) {
+      c.Warning(4, "NU", "NU outside [0, 0.5]; used as given (MSC warns the same)");
+    }
+    if (e && g && nu && *g != 0.0 && 1.0 + *nu != 0.0) {
+      const double mismatch = std::abs(1.0 - *e / (2.0 * (1.0 + *nu) * *g));
+      if (mismatch > 0.01)
+        c.Warning(2, "E", "E, G and NU all given and |1 - E/(2(1+NU)G)| = " + std::to_string(mismatch) +
+                              " > 0.01; all three used as given (MSC warns the same)");
+    }
   }
   m.where = c.where();
   StoreUnique(b, c, "MAT", b.deck.mat1, m.mid, m, 1, "MID");
@@ -206,6 +219,17 @@ void ReadBarLike(CardView& c, DeckBuilder& b, bool beam) {
   }
   if (beam && c.Kind(8) == FieldKind::kReal) {
     c.Real(8, "BIT");
+  } else if (c.Kind(8) == FieldKind::kInteger) {
+    // The old-style F flag in field 9 (NASTRAN-95 User's Manual, CBAR: F = 1 when X1-X3 is a
+    // vector, F = 2 when field 6 holds G0); MSC still accepts it and reads it as OFFT = GGG.
+    const int f = c.Int(8, "F");
+    if (c.ok() && f != 1 && f != 2) {
+      c.Error(8, "F", "expected OFFT (GGG, BGG, ...) or the old F flag 1 (vector) or 2 (G0)");
+    } else if (c.ok() && (f == 2) != e.g0.has_value()) {
+      c.Error(8, "F", f == 2 ? "F = 2 says field 6 is a grid G0, but it holds a vector"
+                             : "F = 1 says X1-X3 is a vector, but field 6 holds a grid G0");
+    }
+    e.offt = "GGG";
   } else {
     e.offt = c.StrOr(8, "OFFT", "GGG");
     const std::string& o = e.offt;
@@ -247,7 +271,7 @@ void ReadConm2(CardView& c, DeckBuilder& b) {
   c.NoMoreThan(15);
   m.inertia << i11, -i21, -i31, -i21, i22, -i32, -i31, -i32, i33;
   m.where = c.where();
-  StoreUnique(b, c, "ELEMENT", b.deck.conm2, m.eid, m, 1, "EID");
+  StoreUnique(b, c, "MASS", b.deck.conm2, m.eid, m, 1, "EID");
 }
 
 void ReadCmass2(CardView& c, DeckBuilder& b) {
@@ -261,7 +285,7 @@ void ReadCmass2(CardView& c, DeckBuilder& b) {
   c.NoMoreThan(7);
   if (c.ok() && m.g1 == 0 && m.g2 == 0) c.Error(3, "G1", "expected a grid in G1 or G2");
   m.where = c.where();
-  StoreUnique(b, c, "ELEMENT", b.deck.cmass2, m.eid, m, 1, "EID");
+  StoreUnique(b, c, "MASS", b.deck.cmass2, m.eid, m, 1, "EID");
 }
 
 void ReadCelas2(CardView& c, DeckBuilder& b) {
@@ -294,7 +318,7 @@ void ReadRbe2(CardView& c, DeckBuilder& b) {
     c.NoMoreThan(stop + 2);
   }
   r.where = c.where();
-  StoreUnique(b, c, "ELEMENT", b.deck.rbe2, r.eid, r, 1, "EID");
+  StoreUnique(b, c, "RIGID", b.deck.rbe2, r.eid, r, 1, "EID");
 }
 
 void ReadRbar(CardView& c, DeckBuilder& b) {
@@ -311,7 +335,7 @@ void ReadRbar(CardView& c, DeckBuilder& b) {
   if (c.ok() && r.cna.empty() && r.cnb.empty())
     c.Error(4, "CNA", "required field is blank; expected independent components in CNA or CNB");
   r.where = c.where();
-  StoreUnique(b, c, "ELEMENT", b.deck.rbar, r.eid, r, 1, "EID");
+  StoreUnique(b, c, "RIGID", b.deck.rbar, r.eid, r, 1, "EID");
 }
 
 void ReadRbe3(CardView& c, DeckBuilder& b) {
@@ -358,7 +382,7 @@ void ReadRbe3(CardView& c, DeckBuilder& b) {
   }
   if (r.groups.empty() && c.ok()) c.Error(5, "WT1", "required field is blank; expected a real weight");
   r.where = c.where();
-  StoreUnique(b, c, "ELEMENT", b.deck.rbe3, r.eid, r, 1, "EID");
+  StoreUnique(b, c, "RIGID", b.deck.rbe3, r.eid, r, 1, "EID");
 }
 
 void ReadSpc(CardView& c, DeckBuilder& b) {

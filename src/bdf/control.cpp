@@ -123,10 +123,40 @@ void ControlParser::Finish() {
   }
 }
 
+void ControlParser::Tally(const std::string& keyword, const SourceLocation& where) {
+  InputTally& t = deck_.case_commands[keyword];
+  if (t.count++ == 0) t.first = where;
+}
+
 void ControlParser::CaseCommand(const std::string& text, const SourceLocation& where) {
   std::string up = Upper(text);
+  if (!plot_packet_.empty()) {
+    Tally(plot_packet_, where);
+    return;
+  }
   std::size_t eq = up.find('=');
   std::string left(Trim(std::string_view(up).substr(0, eq)));
+  // The command's keyword: up to a blank, '(' or ','.
+  const std::string keyword = left.substr(0, left.find_first_of(" (,"));
+  if (keyword == "OUTPUT") {
+    std::size_t p = left.find('(');
+    std::string describer =
+        p == std::string::npos ? "" : std::string(Trim(std::string_view(left).substr(p + 1, left.find(')', p) - p - 1)));
+    if (describer == "PLOT" || describer == "XYPLOT" || describer == "XYOUT" || describer == "POST" ||
+        describer == "CARDS") {
+      plot_packet_ = "OUTPUT(" + describer + ")";
+      Tally(plot_packet_, where);
+      return;
+    }
+  }
+  if (keyword == "PARAM") {
+    // Case-control PARAM,NAME,VALUE: tallied by name for the catalogue check.
+    std::string rest(Trim(std::string_view(up).substr(5)));
+    if (!rest.empty() && rest[0] == ',') rest = rest.substr(1);
+    std::string name(Trim(std::string_view(rest).substr(0, rest.find_first_of(", "))));
+    Tally("PARAM " + name, where);
+    return;
+  }
   // SUBCASE n
   {
     std::size_t sp = left.find_first_of(" ");
@@ -158,6 +188,7 @@ void ControlParser::CaseCommand(const std::string& text, const SourceLocation& w
   Subcase& sc = Current();
   if (eq == std::string::npos) {
     sc.other.push_back(text);
+    Tally(keyword, where);
     return;
   }
   std::string key = left, describer;
@@ -200,6 +231,7 @@ void ControlParser::CaseCommand(const std::string& text, const SourceLocation& w
     return;
   }
   sc.other.push_back(text);
+  Tally(key, where);
 }
 
 }  // namespace detail

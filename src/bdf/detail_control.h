@@ -35,6 +35,11 @@ class ControlParser {
   std::string pending_;  ///< a case control command continued with ','
   SourceLocation pending_where_;
   std::map<int, SourceLocation> subcase_lines_;
+  /// Inside an OUTPUT(PLOT) / OUTPUT(XYPLOT) packet: every line up to BEGIN BULK is a plot
+  /// command (MSC QRG: plot packets close the case control section).
+  std::string plot_packet_;
+  /// Records a command that dlmflutter keeps as text, for the catalogue check.
+  void Tally(const std::string& keyword, const SourceLocation& where);
 };
 
 /// SOL number of a named solution sequence (SEFLUTTR -> 145, ...), 0 when unknown.

@@ -22,7 +22,13 @@ struct PhysLine {
 class LineSource {
  public:
   /// Starts with `text` as the main file named `name`, INCLUDEs resolved from `dir`.
-  void PushText(std::string text, const std::string& name, const std::string& dir);
+  /// `key` identifies the file for the recursion check (its canonical path; empty = none).
+  void PushText(std::string text, const std::string& name, const std::string& dir,
+                std::string key = {});
+  /// True when a file with this key is open (on the INCLUDE stack).
+  bool IsOpen(const std::string& key) const;
+  /// "a.bdf -> b.inc -> ..." of the open files, outermost first.
+  std::string StackText() const;
   /// Next line of the innermost open file; closes finished files. False at the very end.
   bool Next(PhysLine& out);
   /// Next line of the current file only (false at its end; the file stays open).
@@ -37,6 +43,7 @@ class LineSource {
     std::string text;
     const std::string* name = nullptr;
     std::string dir;
+    std::string key;
     std::size_t pos = 0;
     int line = 0;
   };

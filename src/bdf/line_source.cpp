@@ -3,13 +3,28 @@
 
 namespace dlmf::bdf::detail {
 
-void LineSource::PushText(std::string text, const std::string& name, const std::string& dir) {
+void LineSource::PushText(std::string text, const std::string& name, const std::string& dir,
+                          std::string key) {
   names_.push_back(name);
   auto f = std::make_unique<File>();
   f->text = std::move(text);
   f->name = &names_.back();
   f->dir = dir;
+  f->key = std::move(key);
   stack_.push_back(std::move(f));
+}
+
+bool LineSource::IsOpen(const std::string& key) const {
+  if (key.empty()) return false;
+  for (const auto& f : stack_)
+    if (f->key == key) return true;
+  return false;
+}
+
+std::string LineSource::StackText() const {
+  std::string s;
+  for (const auto& f : stack_) s += (s.empty() ? "" : " -> ") + *f->name;
+  return s;
 }
 
 bool LineSource::ReadLine(File& f, PhysLine& out) {

@@ -54,16 +54,24 @@ bool HasCend(const std::string& text) {
   return false;
 }
 
+/// The identity of a file for the INCLUDE recursion check: its canonical path where it
+/// exists, else the path as resolved.
+std::string FileKey(const std::string& path) {
+  std::error_code ec;
+  auto c = std::filesystem::weakly_canonical(path, ec);
+  return ec ? path : c.string();
+}
+
 enum class Section { kExec, kCase, kBulk };
 
 class Reader {
  public:
   Reader(const ReadOptions& options) : options_(options), builder_{deck_, diags_, {}, {}} {}
 
-  Deck Run(std::string text, const std::string& name, const std::string& dir) {
+  Deck Run(std::string text, const std::string& name, const std::string& dir, std::string key) {
     deck_.path = name;
     Section section = HasCend(text) ? Section::kExec : Section::kBulk;
-    source_.PushText(std::move(text), name, dir);
+    source_.PushText(std::move(text), name, dir, std::move(key));
     detail::CardAssembler assembler(diags_);
     detail::ControlParser control(deck_, diags_);
     std::string buffer;
@@ -151,11 +159,29 @@ class Reader {
     }
     std::string text;
     std::error_code ec;
-    if (fs::is_directory(resolved, ec) || !ReadFileText(resolved, text)) {
+    const std::string key = FileKey(resolved);
+    if (source_.IsOpen(key)) {
+      // A file that includes itself (directly or through others) would be read without end;
+      // MSC stops on it too. One error, at once.
+      IncludeError(where, name, "the file includes itself (INCLUDE chain " + source_.StackText() +
+                                    " -> " + resolved + "); expected an INCLUDE of another file");
+      return;
+    }
+    if (!fs::exists(resolved, ec)) {
+      IncludeError(where, name, "cannot open the included file '" + resolved + "': no such file");
+      return;
+    }
+    if (!fs::is_regular_file(resolved, ec)) {
+      // Devices, pipes and directories (/dev/zero, /proc/self/fd/0) would block or never end.
+      IncludeError(where, name, "the included file '" + resolved + "' is not a regular file; "
+                                "expected a deck file");
+      return;
+    }
+    if (!ReadFileText(resolved, text)) {
       IncludeError(where, name, "cannot open the included file '" + resolved + "'");
       return;
     }
-    source_.PushText(std::move(text), resolved, fs::path(resolved).parent_path().string());
+    source_.PushText(std::move(text), resolved, fs::path(resolved).parent_path().string(), key);
   }
 
   void IncludeError(const SourceLocation& where, const std::string& name, const std::string& message) {
@@ -173,7 +199,8 @@ class Reader {
       if (card.name.empty()) continue;
       detail::CardReaderFn fn = detail::FindCardReader(card.name);
       if (!fn) {
-        ++deck_.unsupported.counts[card.name];
+        InputTally& t = deck_.uninterpreted_cards[card.name];
+        if (t.count++ == 0) t.first = {card.file ? *card.file : deck_.path, card.first_line};
         continue;
       }
       detail::CardView view(card, diags_, detail::CardHasNumericId(card.name));
@@ -182,21 +209,6 @@ class Reader {
   }
 
   void Finish() {
-    if (options_.warn_unsupported && !deck_.unsupported.counts.empty()) {
-      int total = 0;
-      std::string list;
-      for (const auto& [name, n] : deck_.unsupported.counts) {
-        total += n;
-        if (!list.empty()) list += ", ";
-        list += name + " (" + std::to_string(n) + ")";
-      }
-      Diagnostic d;
-      d.severity = Diagnostic::Severity::kWarning;
-      d.where = {deck_.path, 0};
-      d.message = std::to_string(total) + " bulk data card" + (total == 1 ? "" : "s") +
-                  " not interpreted by dlmflutter: " + list;
-      diags_.Add(std::move(d));
-    }
     deck_.warnings = diags_.Warnings();
     diags_.ThrowIfErrors();
   }
@@ -213,22 +225,25 @@ class Reader {
 Deck ReadDeck(const std::string& path, const ReadOptions& options) {
   std::string text;
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec) || !ReadFileText(path, text)) {
+  const bool regular = std::filesystem::is_regular_file(path, ec);
+  if (!regular || !ReadFileText(path, text)) {
     Diagnostic d;
     d.where = {path, 0};
-    d.message = "cannot open the deck file";
+    d.message = std::filesystem::exists(path, ec) && !regular
+                    ? "the deck is not a regular file; expected a Nastran input file"
+                    : "cannot open the deck file";
     throw InputError(std::vector<Diagnostic>{d});
   }
   std::string dir = std::filesystem::path(path).parent_path().string();
   if (dir.empty()) dir = ".";
   Reader r(options);
-  return r.Run(std::move(text), path, dir);
+  return r.Run(std::move(text), path, dir, FileKey(path));
 }
 
 Deck ReadDeckFromString(const std::string& text, const std::string& name,
                         const std::string& base_dir, const ReadOptions& options) {
   Reader r(options);
-  return r.Run(text, name, base_dir);
+  return r.Run(text, name, base_dir, {});
 }
 
 }  // namespace dlmf::bdf

@@ -18,10 +18,42 @@ MatXc GeneralizedForces(const aero::Mesh& mesh, const MatX& z_force, const MatXc
   return z_force.transpose().cast<cplx>() * (area.cast<cplx>().asDiagonal() * dcp);
 }
 
+MatXc KSetLoads(const aero::Mesh& mesh, const MatXc& dcp) {
+  DLMF_ASSERT(dcp.rows() == mesh.size(), "pressures must have one row per box");
+  MatXc p(2 * mesh.size(), dcp.cols());
+  for (int i = 0; i < mesh.size(); ++i) {
+    const auto& b = mesh.boxes[i];
+    const double lever = b.force_point.x() - KPoint(b).x();  // < 0: the 1/4 chord is ahead
+    p.row(2 * i) = b.area * dcp.row(i);
+    // Moment about y of the normal force F at the force point: (r × F)_y = −(x_f − x_k)·F.
+    // Its work with R5 = −θ is θ·F·(x_f − x_k), as in z_f = z_k + θ (x_f − x_k).
+    p.row(2 * i + 1) = -lever * b.area * dcp.row(i);
+  }
+  return p;
+}
+
+MatXc WeightedGeneralizedForces(const aero::Mesh& mesh, const BoxMotion& motion, const MatX& wkk,
+                                const MatXc& dcp) {
+  const int n = mesh.size();
+  DLMF_ASSERT(wkk.rows() == 2 * n && wkk.cols() == 2 * n, "WKK must be 2·n_boxes square");
+  const MatXc p = wkk.cast<cplx>() * KSetLoads(mesh, dcp);
+  MatX zk(2 * n, motion.n_modes());  // k-set displacements: T3 = z_k, R5 = −θ_k
+  for (int i = 0; i < n; ++i) {
+    zk.row(2 * i) = motion.z.row(i);
+    zk.row(2 * i + 1) = -motion.theta.row(i);
+  }
+  return zk.transpose().cast<cplx>() * p;
+}
+
 std::vector<GafPoint> ComputeGaf(const aero::Mesh& mesh, const BoxMotion& motion,
                                  const std::vector<std::pair<double, double>>& mach_k,
                                  const GafOptions& options) {
   const MatX z_force = ForcePointDisplacement(mesh, motion);
+  if (options.wkk && (options.wkk->rows() != 2 * mesh.size() || options.wkk->cols() != 2 * mesh.size()))
+    throw InputError(fmt::format("DMI WKK is {} x {}; expected 2 rows and columns per aerodynamic "
+                                 "box (force and moment of the k-set): {} x {}",
+                                 options.wkk->rows(), options.wkk->cols(), 2 * mesh.size(),
+                                 2 * mesh.size()));
   std::vector<GafPoint> out;
   out.reserve(mach_k.size());
   int n = 0;
@@ -36,7 +68,8 @@ std::vector<GafPoint> ComputeGaf(const aero::Mesh& mesh, const BoxMotion& motion
     ao.validate();
     const aero::AicSolver solver(aero::BuildAic(mesh, ao));
     const MatXc dcp = solver.Solve(Downwash(mesh, motion, k));
-    out.push_back({mach, k, GeneralizedForces(mesh, z_force, dcp)});
+    out.push_back({mach, k, options.wkk ? WeightedGeneralizedForces(mesh, motion, *options.wkk, dcp)
+                                        : GeneralizedForces(mesh, z_force, dcp)});
     ++n;
     if (options.progress) {
       const double s =

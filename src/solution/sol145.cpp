@@ -4,9 +4,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <filesystem>
 
+#include "dlmf/bdf/catalogue.h"
 #include "dlmf/bdf/reader.h"
 #include "dlmf/common/atomic_file.h"
 #include "dlmf/common/gnuplot.h"
@@ -55,6 +57,40 @@ structure::ModeSet ImportModes(const std::string& path, const bdf::Deck& deck,
   return m;
 }
 
+// A punch file carries eigenvalues and shapes but no generalized masses (and says nothing of
+// the normalization): unit masses only when the user says the modes are mass-normalized.
+void CompleteGeneralizedMasses(structure::ModeSet& m, const std::string& path, bool mass_normalized) {
+  const std::size_t n = static_cast<std::size_t>(m.n_modes());
+  if (m.generalized_mass.size() == n && m.generalized_stiffness.size() == n) return;
+  if (!mass_normalized)
+    throw InputError(path + ": error: the imported modes carry no generalized masses (a punch "
+                            "file does not hold them, nor their normalization); expected an "
+                            "f06 or OP2 with the eigenvalue table, or --modes-mass-normalized "
+                            "when the modes are mass-normalized (NORM = MASS)");
+  m.generalized_mass.assign(n, 1.0);
+  m.generalized_stiffness.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    m.generalized_stiffness[i] =
+        i < m.eigenvalue.size() ? m.eigenvalue[i]
+                                : std::pow(2.0 * kPi * m.frequency_hz.at(i), 2);
+}
+
+// DMI WKK as a real 2n x 2n matrix (none when the deck has no WKK).
+std::optional<MatX> WkkFromDeck(const bdf::Deck& deck, int n_boxes) {
+  auto it = deck.dmi.find("WKK");
+  if (it == deck.dmi.end()) return std::nullopt;
+  const bdf::Dmi& d = it->second;
+  if (d.values.imag().cwiseAbs().maxCoeff() > 0.0)
+    throw InputError(fmt::format("{}:{}: error: DMI WKK is complex; expected a real weighting "
+                                 "matrix (TIN 1 or 2)", d.where.file, d.where.line));
+  if (d.values.rows() != 2 * n_boxes || d.values.cols() != 2 * n_boxes)
+    throw InputError(fmt::format("{}:{}: error: DMI WKK is {} x {}; expected {} x {} (two rows, "
+                                 "force and moment, per aerodynamic box: {} boxes)",
+                                 d.where.file, d.where.line, d.values.rows(), d.values.cols(),
+                                 2 * n_boxes, 2 * n_boxes, n_boxes));
+  return MatX(d.values.real());
+}
+
 structure::ModeSet KeepLowestModes(structure::ModeSet m, int n) {
   if (n <= 0 || n >= m.n_modes()) return m;
   m.phi = m.phi.leftCols(n).eval();
@@ -87,7 +123,32 @@ ModalAero PrepareModalAero(const std::string& deck_path, const Sol145Options& op
   options.validate();
   ModalAero r;
   r.deck = bdf::ReadDeck(deck_path);
-  for (const auto& w : r.deck.warnings) Progress(options, w.Format());
+  auto warn = [&](const std::string& s) {
+    if (options.warn) options.warn(s);
+    else Progress(options, s);
+  };
+  for (const auto& w : r.deck.warnings) warn(w.Format());
+  // Every input the run's stages use is implemented, or the run stops here (catalogue.h).
+  bdf::SupportScope scope;
+  scope.structure = !options.modes_file;
+  scope.flutter = options.solve_flutter;
+  scope.allow_unsupported = options.allow_unsupported;
+  const bdf::SupportReport support = bdf::CheckSupported(r.deck, scope);
+  for (const auto& n : support.notices) warn(n);
+  r.notices = support.notices;
+  if (options.descrambled_path && r.deck.dmi.count("WKK"))
+    throw InputError(fmt::format(
+        "{}:{}: error: DMI WKK: the descrambled loads (study, strip loads) do not apply Nastran's "
+        "stacked WKK weighting; expected the study's factors instead (docs/study.md: stacked "
+        "factoring) or a deck without WKK",
+        r.deck.dmi.at("WKK").where.file, r.deck.dmi.at("WKK").where.line));
+  if (options.modes_file && !r.deck.grids.empty())
+    r.notices.push_back("modes imported from " + *options.modes_file +
+                        ": the deck's structural cards are not used");
+  for (const auto& d : r.deck.dmi)
+    if (d.first == "WKK")
+      r.notices.push_back(fmt::format("DMI WKK ({}:{}) weights the box forces: Q_kk = W_kk S_kj A_jj^-1 D_jk",
+                                      d.second.where.file, d.second.where.line));
   const model::Frames frames = model::Frames::Build(r.deck);
   const auto grid_pos = model::GridPositionsBasic(r.deck, frames);
 
@@ -98,15 +159,17 @@ ModalAero PrepareModalAero(const std::string& deck_path, const Sol145Options& op
   structure::ModeSet modes;
   if (options.modes_file) {
     modes = ImportModes(*options.modes_file, r.deck, frames);
+    CompleteGeneralizedMasses(modes, *options.modes_file, options.modes_mass_normalized);
     Progress(options, fmt::format("modes: {} imported from {}", modes.n_modes(), *options.modes_file));
   } else {
     structure::NormalModesOptions no;
     no.resvec = options.resvec;
-    // With residual vectors (MSC's SOL 145 default) LMODES truncates the augmented set, as in
-    // MSC; without them the solver is asked for LMODES roots.
-    if (lmodes > 0 && !structure::ResidualVectorsFor(r.deck, no).enabled) no.nd_override = lmodes;
+    // PARAM LMODES keeps the lowest LMODES of the modes the method extracted (with residual
+    // vectors, MSC's SOL 145 default, of the augmented set); it never asks the eigensolver for
+    // more roots than the EIGR/EIGRL card does (MSC QRG PARAM LMODES; NX keeps ND = 8 modes
+    // under LMODES = 10 with RESVEC = NO).
     auto nm = structure::SolveNormalModes(r.deck, no);
-    for (const auto& w : nm.warnings) Progress(options, w.Format());
+    for (const auto& w : nm.warnings) warn(w.Format());
     Progress(options, fmt::format("modes: {} from {} + {} residual vectors ({})",
                                   nm.eigenmodes.n_modes(), nm.method_card, nm.n_residual_vectors,
                                   nm.resvec_reason));
@@ -127,7 +190,7 @@ ModalAero PrepareModalAero(const std::string& deck_path, const Sol145Options& op
                                    "pairs at which to compute QHH");
   if (!options.qhh_op4) {
     const auto G = spline::BuildSplines(r.deck, frames, grid_pos, r.aero.mesh, r.modes.grid_ids);
-    for (const auto& w : G.warnings) Progress(options, w.Format());
+    for (const auto& w : G.warnings) warn(w.Format());
     r.motion = gaf::BoxMotionFromModes(G.G_kg, r.modes.phi);
   }
   return r;
@@ -140,6 +203,7 @@ Sol145Result RunSol145(const std::string& deck_path, const Sol145Options& option
   r.deck = std::move(ma.deck);
   r.modes = std::move(ma.modes);
   r.aero = std::move(ma.aero);
+  r.notices = ma.notices;
   const std::optional<structure::FeModel>& fe = ma.fe;
   if (options.qhh_op4) {
     r.gaf = ReadNastranQhh(*options.qhh_op4, ma.mach_k, r.modes.n_modes());
@@ -150,6 +214,7 @@ Sol145Result RunSol145(const std::string& deck_path, const Sol145Options& option
     go.series = options.series;
     go.threads = options.threads;
     go.progress = options.progress;
+    go.wkk = WkkFromDeck(r.deck, r.aero.mesh.size());
     r.gaf = gaf::ComputeGaf(r.aero.mesh, ma.motion, ma.mach_k, go);
   }
 
@@ -181,6 +246,11 @@ Sol145Result RunSol145(const std::string& deck_path, const Sol145Options& option
         (fs::path(options.out_dir) /
          (options.stem.empty() ? fs::path(deck_path).stem().string() : options.stem))
             .string();
+    // The F06 in MSC's layout (f06_writer.h, docs/file_formats.md): the run notices on page 1
+    // (none, no page), MSC's eigenvalue tables (before / after augmentation of residual vectors,
+    // then the modes used) each on its own pages, the FLUTTER SUMMARY pages, our critical
+    // speeds, END OF JOB. The page-header date is SOURCE_DATE_EPOCH's when set (same input,
+    // byte-identical F06), else today's.
     flutter::F06WriterOptions fo;
     fo.title = r.deck.case_control.global.title.empty() ? "DLMFLUTTER" : r.deck.case_control.global.title.substr(0, 69);
     fo.subtitle = r.deck.case_control.global.subtitle;
@@ -190,19 +260,37 @@ Sol145Result RunSol145(const std::string& deck_path, const Sol145Options& option
     fo.xy_symmetry = r.aero.mesh.symmetry.xy > 0   ? "SYMMETRIC"
                      : r.aero.mesh.symmetry.xy < 0 ? "ANTISYMMETRIC"
                                                    : "ASYMMETRIC";
-    // MSC's tables: before / after augmentation of residual vectors, then the modes used.
-    std::string f06;
-    if (ma.modes_after_augmentation.n_modes() > 0)
-      f06 = structure::FormatRealEigenvalues(ma.modes_before_augmentation,
-                                             "(BEFORE AUGMENTATION OF RESIDUAL VECTORS)") +
-            structure::FormatRealEigenvalues(ma.modes_after_augmentation,
-                                             "(AFTER AUGMENTATION OF RESIDUAL VECTORS)");
-    f06 += structure::FormatRealEigenvalues(
-        r.modes, f06.empty() ? "" : "(ACTUAL MODES USED IN THE DYNAMIC ANALYSIS)");
-    int page = 2;
-    for (const auto& fr : r.flutter) f06 += flutter::FormatFlutterSummary(fr, fo, &page);
-    f06 += "\n" + FormatCriticalSummary(r);
-    WriteStringAtomically(stem + ".f06", f06);
+    std::string date_problem;
+    fo.date = flutter::F06RunDate(&date_problem);
+    std::vector<std::string> f06_notices = r.notices;
+    if (!date_problem.empty()) f06_notices.push_back(date_problem);
+    flutter::F06Document f06(fo);
+    f06.AddNotices(f06_notices);
+    // As in MSC's f06 the eigenvalue pages carry the first flutter subcase's label line.
+    const int first_subcase = r.flutter.empty() ? 0 : r.flutter.front().case_id;
+    const std::string first_label =
+        r.flutter.empty() ? "" : flutter::ToString(r.flutter.front().method) + " METHOD";
+    auto add_eigenvalue_pages = [&](const structure::ModeSet& m, const std::string& caption) {
+      for (const auto& body : structure::FormatRealEigenvaluePages(m, caption, fo.rows_per_page))
+        f06.AddPage(body, first_subcase, first_label);
+    };
+    const bool augmented = ma.modes_after_augmentation.n_modes() > 0;
+    if (augmented) {
+      add_eigenvalue_pages(ma.modes_before_augmentation, "(BEFORE AUGMENTATION OF RESIDUAL VECTORS)");
+      add_eigenvalue_pages(ma.modes_after_augmentation, "(AFTER AUGMENTATION OF RESIDUAL VECTORS)");
+    }
+    add_eigenvalue_pages(r.modes, augmented ? "(ACTUAL MODES USED IN THE DYNAMIC ANALYSIS)" : "");
+    for (const auto& fr : r.flutter) f06.AddFlutterSummary(fr);
+    // Our critical-speed table (not an MSC one), each line behind a carriage-control blank.
+    const std::string critical = FormatCriticalSummary(r);
+    std::string critical_page = " \n";
+    for (std::size_t a = 0; a < critical.size();) {
+      const std::size_t b = std::min(critical.find('\n', a), critical.size());
+      critical_page += " " + critical.substr(a, b - a) + "\n";
+      a = b + 1;
+    }
+    f06.AddPage(critical_page);
+    WriteStringAtomically(stem + ".f06", f06.Finish());
     r.files.push_back(stem + ".f06");
     flutter::WriteResultFiles(stem, r.flutter);
     r.files.push_back(stem + "_roots.csv");

@@ -19,9 +19,15 @@ flutter::ModalSystem ModalSystemFromModes(const structure::ModeSet& modes) {
   sys.M = MatX::Zero(n, n);
   sys.K = MatX::Zero(n, n);
   sys.B = MatX::Zero(n, n);
+  if (modes.generalized_mass.size() != static_cast<std::size_t>(n) ||
+      modes.generalized_stiffness.size() != static_cast<std::size_t>(n))
+    throw InputError(fmt::format("modes ({}): {} modes but {} generalized masses and {} "
+                                 "stiffnesses; expected one of each per mode",
+                                 modes.source, n, modes.generalized_mass.size(),
+                                 modes.generalized_stiffness.size()));
   for (int i = 0; i < n; ++i) {
-    sys.M(i, i) = modes.generalized_mass.at(i);
-    sys.K(i, i) = modes.generalized_stiffness.at(i);
+    sys.M(i, i) = modes.generalized_mass[i];
+    sys.K(i, i) = modes.generalized_stiffness[i];
   }
   return sys;
 }

@@ -84,6 +84,9 @@ StudyModelAero BuildStudyModel(const study::StudySpec& spec, int model,
   so.series = options.series;
   so.threads = options.threads;
   so.progress = options.progress;
+  so.warn = options.warn;
+  so.allow_unsupported = options.allow_unsupported;
+  so.descrambled_path = true;
   StudyModelAero m;
   m.modal = PrepareModalAero(sm.deck, so);
   const aero::AeroModel& am = m.modal.aero;

@@ -182,9 +182,18 @@ NormalModesResult SolveNormalModes(const bdf::Deck& deck, const NormalModesOptio
     sel.f1_hz = e.f1;
     sel.f2_hz = e.f2;
     sel.nd = e.nd;
-    if (!sel.nd && e.ne && e.method != "GIV" && e.method != "MGIV" && e.method != "HOU" &&
-        e.method != "MHOU")
-      sel.nd = e.ne;
+    // MSC QRG EIGR remarks: the tridiagonal methods (GIV, MGIV, HOU, MHOU) compute every
+    // eigenvalue; with ND > 0 the lowest ND roots are kept whatever F1-F2 say, with ND blank
+    // or 0 the roots in F1-F2. The other methods (LAN, AHOU, INV, SINV) search F1-F2 for at
+    // most ND roots (NE the estimate when ND is blank).
+    const bool tridiagonal =
+        e.method == "GIV" || e.method == "MGIV" || e.method == "HOU" || e.method == "MHOU";
+    if (tridiagonal && sel.nd && *sel.nd > 0) {
+      sel.f1_hz.reset();
+      sel.f2_hz.reset();
+    }
+    if (sel.nd && *sel.nd == 0) sel.nd.reset();
+    if (!sel.nd && e.ne && !tridiagonal) sel.nd = e.ne;
     norm = e.norm;
     card = fmt::format("EIGR {} {}", e.sid, e.method);
   } else {

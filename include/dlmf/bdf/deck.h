@@ -36,9 +36,10 @@ struct ExecutiveControl {
   std::vector<std::string> lines;  ///< every executive line, verbatim (DMAP included)
 };
 
-/// Counts of cards that were read but that dlmflutter does not interpret.
-struct UnsupportedCards {
-  std::map<std::string, int> counts;
+/// How often an input appeared, and where first.
+struct InputTally {
+  int count = 0;
+  SourceLocation first;
 };
 
 struct Deck {
@@ -82,7 +83,11 @@ struct Deck {
   std::map<std::string, Dmi> dmi;
   std::map<std::string, Param> params;  ///< by upper-case name; last one wins (warned)
 
-  UnsupportedCards unsupported;
+  /// Bulk-data cards without a reader (harmless, unsupported or unknown: dlmf/bdf/catalogue.h
+  /// classifies them), by upper-case name.
+  std::map<std::string, InputTally> uninterpreted_cards;
+  /// Case-control commands kept as text (Subcase::other), by keyword (upper case, as written).
+  std::map<std::string, InputTally> case_commands;
   std::vector<Diagnostic> warnings;  ///< non-fatal findings, in deck order
 
   /// MKAERO1 x MKAERO2 (Mach, k) pairs in deck order (MKAERO1: for each card, Mach outer,

@@ -29,7 +29,7 @@
 namespace dlmf::bdf {
 
 struct ReadOptions {
-  bool warn_unsupported = true;  ///< one warning listing unsupported cards and their counts
+  /// (no options yet: what is not interpreted is classified by dlmf/bdf/catalogue.h)
 };
 
 /// Reads `path` (and its INCLUDEs). Throws dlmf::InputError listing every error.

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,7 +32,20 @@ struct GafOptions {
   int threads = 0;  ///< OpenMP threads for the AIC (0 = default)
   /// Called once per (M, k) with a one-line progress message (may be empty).
   std::function<void(const std::string&)> progress;
+  /// DMI WKK (MSC Aeroelastic User's Guide §3, "Q_kk = W_kk S_kj A_jj⁻¹ D_jk"): a real
+  /// 2·n_boxes square weighting of the k-set loads, rows and columns in Mesh (box id) order,
+  /// two per box as Nastran's k-set has them: the normal force (T3) and the pitching moment
+  /// about the box's k-point (R5, positive nose up, so the R5 rotation is −θ). Empty: W = I.
+  std::optional<MatX> wkk;
 };
+
+/// The k-set loads of unit dynamic pressure (2·n_boxes × n_cols: T3 force, R5 moment about
+/// the k-point per box) of box pressures `dcp`.
+MatXc KSetLoads(const aero::Mesh& mesh, const MatXc& dcp);
+
+/// Q = Z_kᵀ W_kk P_k: the generalized forces of k-set loads weighted by WKK (2n × 2n).
+MatXc WeightedGeneralizedForces(const aero::Mesh& mesh, const BoxMotion& motion, const MatX& wkk,
+                                const MatXc& dcp);
 
 /// Q for one (M, k) from already computed pressures: Q = Z_fᵀ diag(A) ΔCp.
 MatXc GeneralizedForces(const aero::Mesh& mesh, const MatX& z_force, const MatXc& dcp);

@@ -37,6 +37,10 @@ struct Sol145Options {
   int threads = 0;                         ///< OpenMP threads for the AIC (0 = default)
   std::optional<std::string> qhh_op4;      ///< read Nastran's QHH (MKAERO order) instead of computing it
   std::optional<std::string> modes_file;   ///< import modes (.pch punch or .f06) instead of solving
+  /// The imported modes are mass-normalized (MSC's NORM = MASS default): where the file carries
+  /// no generalized masses (a punch file) they are taken as 1 and the stiffnesses as ω².
+  /// Without it such a file is refused, since its normalization cannot be known.
+  bool modes_mass_normalized = false;
   /// Residual-vector augmentation of solved modes (MSC RESVEC): empty = the deck's rule
   /// (structure::ResidualVectorRule: on for SOL 145, MSC's default; LMODES then truncates the
   /// augmented set).
@@ -46,6 +50,14 @@ struct Sol145Options {
   bool plots = true;                       ///< V-g/V-f, mesh and mode plots (needs gnuplot)
   bool solve_flutter = true;               ///< false: stop after Q_hh (`dlmflutter gaf`)
   std::function<void(const std::string&)> progress;  ///< one line per step (stderr in the CLI)
+  /// Warnings (the reader's, the catalogue's notices): always reported, --quiet or not.
+  std::function<void(const std::string&)> warn;
+  /// Go on when the deck holds unsupported physics (dlmf/bdf/catalogue.h); the notices say so
+  /// on stderr and in the F06. Default: stop before any work.
+  bool allow_unsupported = false;
+  /// The caller builds its loads by the descrambled path (study, strip loads), which does not
+  /// apply DMI WKK: a deck with WKK is refused instead of being run without it.
+  bool descrambled_path = false;
   void validate() const;
 };
 
@@ -71,6 +83,9 @@ struct ModalAero {
   aero::AeroModel aero;
   std::vector<std::pair<double, double>> mach_k;  ///< MKAERO1/MKAERO2 pairs, deck order
   gaf::BoxMotion motion;                  ///< empty when options.qhh_op4 is set
+  /// Run notices that belong in the outputs (the F06's first page): unsupported cards the
+  /// user let through with --allow-unsupported, static-aeroelastic DMIs a SOL 145 ignores, ...
+  std::vector<std::string> notices;
 };
 
 /// Reads the deck, solves (or imports) the modes and splines them to the boxes. Throws
@@ -85,6 +100,7 @@ struct Sol145Result {
   std::vector<int> subcase_ids;        ///< per flutter result
   std::vector<flutter::FlutterResult> flutter;
   std::vector<std::string> files;      ///< every file written
+  std::vector<std::string> notices;    ///< ModalAero::notices, carried into the F06
 };
 
 /// Runs the whole solution. Throws InputError for bad input.

@@ -33,6 +33,8 @@ struct StudyOptions {
   int threads = 0;
   bool plots = true;    ///< tornado + V-g (needs gnuplot; skipped with a message otherwise)
   std::function<void(const std::string&)> progress;
+  std::function<void(const std::string&)> warn;  ///< as Sol145Options::warn
+  bool allow_unsupported = false;                ///< as Sol145Options::allow_unsupported
 };
 
 /// Everything a model of the study keeps after its aerodynamics: reusable for any factor set.

@@ -81,7 +81,7 @@ void ExpectBahBulk(const Deck& d) {
   EXPECT_EQ(tab.points, (std::vector<std::pair<double, double>>{{0.0, 0.01}, {100.0, 0.005}}));
   EXPECT_EQ(d.params.at("LMODES").int1.value(), 10);
   EXPECT_EQ(d.params.at("POST").int1.value(), -2);
-  EXPECT_TRUE(d.unsupported.counts.empty());
+  EXPECT_TRUE(d.uninterpreted_cards.empty());
   for (const auto& w : d.warnings) ADD_FAILURE() << "unexpected warning: " << w.Format();
 }
 

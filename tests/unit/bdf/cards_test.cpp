@@ -89,13 +89,13 @@ TEST(Cards, DmiHeaderAndColumnsInAnyOrder) {
   EXPECT_EQ(m.values(1, 0), cplx(0.0));
 }
 
-TEST(Cards, UnsupportedCardsAreCountedAndListedOnce) {
-  Deck d = ReadDeckFromString("CQUAD4,1,1,1,2,3,4\nCQUAD4,2,1,1,2,3,4\nPSHELL,1,1,.1\n", "m.bdf");
-  EXPECT_EQ(d.unsupported.counts.at("CQUAD4"), 2);
-  EXPECT_EQ(d.unsupported.counts.at("PSHELL"), 1);
-  ASSERT_EQ(d.warnings.size(), 1u);
-  EXPECT_EQ(d.warnings[0].Format(),
-            "m.bdf: warning: 3 bulk data cards not interpreted by dlmflutter: CQUAD4 (2), PSHELL (1)");
+TEST(Cards, UninterpretedCardsAreCountedWithTheirFirstLine) {
+  Deck d = ReadDeckFromString("GRID,1\nCQUAD4,1,1,1,2,3,4\nCQUAD4,2,1,1,2,3,4\nPSHELL,1,1,.1\n", "m.bdf");
+  EXPECT_EQ(d.uninterpreted_cards.at("CQUAD4").count, 2);
+  EXPECT_EQ(d.uninterpreted_cards.at("CQUAD4").first.line, 2);
+  EXPECT_EQ(d.uninterpreted_cards.at("PSHELL").count, 1);
+  // The reader only counts them; the catalogue check (catalogue_test.cpp) decides.
+  EXPECT_TRUE(d.warnings.empty());
 }
 
 TEST(Cards, IncludeRelativeToTheIncludingFileWithANameOverSeveralLines) {

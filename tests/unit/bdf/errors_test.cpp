@@ -89,7 +89,7 @@ TEST(Errors, MissingIncludeNamesTheIncludingFileAndLine) {
   std::string expected_path = (std::filesystem::path(dir) / "nope.inc").lexically_normal().string();
   EXPECT_EQ(ErrorsOf("GRID,1,,0.,0.,0.\nINCLUDE 'nope.inc'\n", dir),
             "<string>:2: error: INCLUDE = 'nope.inc': cannot open the included file '" +
-                expected_path + "'");
+                expected_path + "': no such file");
 }
 
 TEST(Errors, UnterminatedQuote) {
