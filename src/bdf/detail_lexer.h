@@ -37,6 +37,7 @@ class CardAssembler {
   std::vector<RawCard> cards_;
   bool open_ = false;      ///< a card is open (cards_.back())
   bool open_bad_ = false;  ///< the open "card" had a bad name: swallow its continuations
+  bool open_equation_ = false;  ///< the open card is a DEQATN: its lines are equation text
   std::string marker_;     ///< field 10 of the open card's last line
   std::size_t next_ = 1;   ///< index of the next data field of the open card
 };

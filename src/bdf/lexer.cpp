@@ -79,6 +79,32 @@ void CardAssembler::Place(const std::vector<std::string_view>& data, bool large,
 }
 
 void CardAssembler::AddLine(std::string_view line, const std::string* file, int line_no) {
+  // DEQATN (MSC QRG): fields 3-9 of the first line and 2-9 of its continuations are one
+  // equation text in which commas and parentheses are not field separators. The card is kept
+  // by name and lines only (SOL 145 does not evaluate design equations).
+  const bool starts_card = !line.empty() && line[0] != ' ' && line[0] != '+' && line[0] != '*' &&
+                           line[0] != ',';
+  if (open_equation_ && !starts_card) {
+    cards_.back().last_line = line_no;
+    return;
+  }
+  open_equation_ = false;
+  if (starts_card && line.size() >= 6 && Upper(line.substr(0, 6)) == "DEQATN" &&
+      (line.size() == 6 || line[6] == ' ' || line[6] == ',' || line[6] == '*')) {
+    if (open_ && open_bad_ && !cards_.empty() && cards_.back().name.empty()) cards_.pop_back();
+    cards_.emplace_back();
+    RawCard& c = cards_.back();
+    c.file = file;
+    c.first_line = c.last_line = line_no;
+    c.name = "DEQATN";
+    c.fields.resize(1);
+    c.fields[0] = RawField{"DEQATN", line_no, 1};
+    open_ = true;
+    open_bad_ = false;
+    open_equation_ = true;
+    marker_.clear();
+    return;
+  }
   std::vector<std::string_view> data;
   std::string_view first, marker;
   bool large = false;
@@ -212,6 +238,7 @@ void CardAssembler::Finish() {
   // Drop trailing blank fields of every card (keeps size() meaningful for "too many fields").
   open_ = false;
   open_bad_ = false;
+  open_equation_ = false;
 }
 
 }  // namespace dlmf::bdf::detail
