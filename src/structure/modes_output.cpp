@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -13,7 +14,10 @@
 
 namespace dlmf::structure {
 
-std::string FormatRealEigenvalues(const ModeSet& ms, const std::string& caption) {
+namespace {
+
+// Title, caption and headings, then rows [first, last) of the table.
+std::string EigenvalueTable(const ModeSet& ms, const std::string& caption, int first, int last) {
   std::string s;
   s += "                                              R E A L   E I G E N V A L U E S\n";
   // MSC centres the caption on the title (column 61.5): 41 blanks before a 41-character one.
@@ -23,15 +27,37 @@ std::string FormatRealEigenvalues(const ModeSet& ms, const std::string& caption)
        "GENERALIZED         GENERALIZED\n";
   s += "    NO.       ORDER                                                                       "
        "MASS              STIFFNESS\n";
-  for (int k = 0; k < ms.n_modes(); ++k) {
+  for (int k = first; k < last; ++k) {
     const double lam = ms.eigenvalue[k];
     const double w = std::sqrt(std::abs(lam));
-    s += fmt::format("{:9d}{:10d}        {:13.6E}        {:13.6E}        {:13.6E}        {:13.6E}"
-                     "        {:13.6E}\n",
+    // MSC's (I9, I10, 5(7X, 1P, E13.6)): the numbers end under the headings' columns.
+    s += fmt::format("{:9d}{:10d}       {:13.6E}       {:13.6E}       {:13.6E}       {:13.6E}"
+                     "       {:13.6E}\n",
                      k + 1, k + 1, lam, w, w / (2 * kPi), ms.generalized_mass[k],
                      ms.generalized_stiffness[k]);
   }
   return s;
+}
+
+}  // namespace
+
+std::string FormatRealEigenvalues(const ModeSet& ms, const std::string& caption) {
+  return EigenvalueTable(ms, caption, 0, ms.n_modes());
+}
+
+std::vector<std::string> FormatRealEigenvaluePages(const ModeSet& ms, const std::string& caption,
+                                                   int rows_per_page) {
+  if (rows_per_page < 1)
+    throw InputError(fmt::format("FormatRealEigenvaluePages rows_per_page = {}: must be >= 1",
+                                 rows_per_page));
+  std::vector<std::string> pages;
+  int k = 0;
+  do {
+    const int last = std::min(ms.n_modes(), k + rows_per_page);
+    pages.push_back(" \n" + EigenvalueTable(ms, caption, k, last));
+    k = last;
+  } while (k < ms.n_modes());
+  return pages;
 }
 
 std::string FormatFrequencyCsv(const ModeSet& ms) {

@@ -2,7 +2,8 @@
 // table, a CSV of frequencies and one gnuplot PNG per mode (undeformed and deformed stick).
 //
 // Table layout: MSC Nastran F06 (columns MODE NO., EXTRACTION ORDER, EIGENVALUE, RADIANS,
-// CYCLES, GENERALIZED MASS, GENERALIZED STIFFNESS; 1P,E13.6 numbers). Radians and cycles are
+// CYCLES, GENERALIZED MASS, GENERALIZED STIFFNESS; 1P,E13.6 numbers; rows '(I9,I10,5(7X,1P,E13.6))'
+// of 7 blank-separated tokens, which pyNastran's read_real_eigenvalues asserts). Radians and cycles are
 // √|λ| and √|λ|/2π. Files are written atomically (design.md §3.8). Units: deck units.
 #pragma once
 
@@ -18,6 +19,14 @@ namespace dlmf::structure {
 /// under the title as MSC does, e.g. "(BEFORE AUGMENTATION OF RESIDUAL VECTORS)", "(AFTER
 /// AUGMENTATION OF RESIDUAL VECTORS)", "(ACTUAL MODES USED IN THE DYNAMIC ANALYSIS)".
 std::string FormatRealEigenvalues(const ModeSet& modes, const std::string& caption = "");
+
+/// The same table cut into page bodies for an F06 (one page header each, added by the caller:
+/// flutter::F06Document::AddPage): each body is MSC's blank line ' ', the title, the caption,
+/// the two heading lines and at most rows_per_page (>= 1) rows, so every page is a whole table
+/// that pyNastran's read_real_eigenvalues and io::ReadF06Modes read (a continued table joins
+/// the previous one: its first mode is the last + 1). Zero modes give one body with no rows.
+std::vector<std::string> FormatRealEigenvaluePages(const ModeSet& modes, const std::string& caption,
+                                                   int rows_per_page = 50);
 
 /// "mode,eigenvalue,radians,cycles_hz,generalized_mass,generalized_stiffness" rows.
 std::string FormatFrequencyCsv(const ModeSet& modes);
