@@ -228,7 +228,7 @@ std::vector<InputUse> UnusedInputs(const Deck& deck, const SupportScope& scope) 
   };
   // Executive control: the solution sequence and DMAP.
   if (deck.exec.sol && *deck.exec.sol != 103 && *deck.exec.sol != 145 && (scope.flutter || scope.aero)) {
-    add("SOL " + std::to_string(*deck.exec.sol), {1, {deck.path, 0}}, S::kUnsupported,
+    add("SOL " + std::to_string(*deck.exec.sol), InputTally{1, {deck.path, 0}, {}}, S::kUnsupported,
         "dlmflutter runs SOL 145 (flutter) and SOL 103 (normal modes)");
   }
   {
@@ -251,20 +251,36 @@ std::vector<InputUse> UnusedInputs(const Deck& deck, const SupportScope& scope) 
           "DMAP is not executed; dlmflutter runs the standard sequence (output alters such as "
           "OUTPUT4 of QHH are the usual case)");
   }
-  // Bulk data without a reader.
+  // Bulk data without a reader. An unsupported property that no element references cannot
+  // change the answer (MSC reads properties only through their elements): harmless then.
+  bool unread_elements = false;
+  for (const auto& [name, t] : deck.uninterpreted_cards) {
+    const CardInfo* c = FindBulkCard(name);
+    if (c && c->family == F::kStructure && c->status == S::kUnsupported && name[0] == 'C') unread_elements = true;
+  }
+  auto referenced = [&](const InputTally& t) {
+    if (unread_elements) return true;
+    for (const auto& [eid, bar] : deck.cbar)
+      if (std::find(t.ids.begin(), t.ids.end(), bar.pid) != t.ids.end()) return true;
+    return false;
+  };
   for (const auto& [name, t] : deck.uninterpreted_cards) {
     const CardInfo* c = FindBulkCard(name);
     if (!c) {
       add(name, t, S::kUnsupported, "not a bulk data card dlmflutter knows");
     } else if (InScope(c->family, scope)) {
-      add(name, t, c->status, c->note);
+      const bool property = c->family == F::kStructure && name[0] == 'P';
+      if (property && c->status == S::kUnsupported && !referenced(t))
+        add(name, t, S::kHarmless, "property that no element of the deck references");
+      else
+        add(name, t, c->status, c->note);
     }
   }
   // DMI by name (MSC Aeroelastic User's Guide §3: WKK is SOL 145's hook; W2GJ and FA2J are
   // SOL 144's).
   for (const auto& [name, d] : deck.dmi) {
     if (name == "WKK") continue;
-    InputTally t{1, d.where};
+    InputTally t{1, d.where, {}};
     if (name == "W2GJ" || name == "FA2J") {
       if (scope.aero)
         add("DMI " + name, t, S::kHarmless,
@@ -276,7 +292,7 @@ std::vector<InputUse> UnusedInputs(const Deck& deck, const SupportScope& scope) 
   // PARAMs.
   for (const auto& [name, p] : deck.params) {
     const CardInfo* c = FindParam(name);
-    InputTally t{1, p.where};
+    InputTally t{1, p.where, {}};
     if (!c) {
       add("PARAM " + name, t, S::kHarmless, "not recognized; ignored, as MSC ignores parameters no module reads");
     } else if (c->status != S::kImplemented && InScope(c->family, scope)) {
@@ -336,7 +352,7 @@ SupportReport CheckSupported(const Deck& deck, const SupportScope& scope) {
       msg += fmt::format("\n  {} ({} time{}, first at {}): {}", u->what, u->count,
                          u->count == 1 ? "" : "s", Where(u->first), u->note);
     msg += "\n  rerun with --allow-unsupported to go on without them (the result will differ "
-           "from Nastran's; the F06 says so)";
+           "from Nastran's; the warning is printed and written into the outputs)";
     throw InputError(msg);
   }
   for (const InputUse* u : bad) {

@@ -201,6 +201,9 @@ class Reader {
       if (!fn) {
         InputTally& t = deck_.uninterpreted_cards[card.name];
         if (t.count++ == 0) t.first = {card.file ? *card.file : deck_.path, card.first_line};
+        if (card.fields.size() > 1)
+          if (auto id = detail::ParseInteger(card.fields[1].text); id && *id > 0 && *id < 2147483647LL)
+            t.ids.push_back(static_cast<int>(*id));
         continue;
       }
       detail::CardView view(card, diags_, detail::CardHasNumericId(card.name));

@@ -40,6 +40,7 @@ struct ExecutiveControl {
 struct InputTally {
   int count = 0;
   SourceLocation first;
+  std::vector<int> ids;  ///< field-2 integer ids of uninterpreted bulk cards (property ids, ...)
 };
 
 struct Deck {
