@@ -17,6 +17,7 @@
 #include "dlmf/flutter/result_writers.h"
 #include "dlmf/flutter/vg_plot.h"
 #include "dlmf/io/f06_modes.h"
+#include "dlmf/io/op2_modes.h"
 #include "dlmf/io/op4.h"
 #include "dlmf/io/punch_modes.h"
 #include "dlmf/model/frames.h"
@@ -38,8 +39,9 @@ void Progress(const Sol145Options& o, const std::string& s) {
 structure::ModeSet ImportModes(const std::string& path, const bdf::Deck& deck,
                                const model::Frames& frames) {
   const std::string ext = fs::path(path).extension().string();
-  structure::ModeSet m = (ext == ".f06" || ext == ".F06") ? io::ReadF06Modes(path)
-                                                          : io::ReadPunchModes(path);
+  structure::ModeSet m = (ext == ".f06" || ext == ".F06")   ? io::ReadF06Modes(path)
+                         : (ext == ".op2" || ext == ".OP2") ? io::ReadOp2Modes(path)
+                                                            : io::ReadPunchModes(path);
   if (m.phi.rows() == 0)
     throw InputError(path + ": error: the file has eigenvalues but no eigenvector tables; "
                             "expected modes with shapes (e.g. DISP(PRINT) = ALL)");

@@ -36,7 +36,7 @@ struct Sol145Options {
   aero::KernelSeries series = aero::KernelSeries::kLaschka11;
   int threads = 0;                         ///< OpenMP threads for the AIC (0 = default)
   std::optional<std::string> qhh_op4;      ///< read Nastran's QHH (MKAERO order) instead of computing it
-  std::optional<std::string> modes_file;   ///< import modes (.pch punch or .f06) instead of solving
+  std::optional<std::string> modes_file;   ///< import modes (.pch punch, .f06 or .op2) instead of solving
   /// The imported modes are mass-normalized (MSC's NORM = MASS default): where the file carries
   /// no generalized masses (a punch file) they are taken as 1 and the stiffnesses as ω².
   /// Without it such a file is refused, since its normalization cannot be known.
