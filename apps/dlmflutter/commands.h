@@ -19,6 +19,7 @@ void AddRunCommand(CLI::App& app);
 void AddStripsCommand(CLI::App& app);
 void AddStudyCommand(CLI::App& app);
 void AddFactorsCommand(CLI::App& app);
+void AddCardsCommand(CLI::App& app);
 
 /// Prints warnings of a deck read to stderr (unsupported cards etc.).
 void PrintWarnings(const std::vector<dlmf::Diagnostic>& warnings);

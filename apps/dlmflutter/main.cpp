@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   dlmf::cli::AddStripsCommand(app);
   dlmf::cli::AddStudyCommand(app);
   dlmf::cli::AddFactorsCommand(app);
+  dlmf::cli::AddCardsCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

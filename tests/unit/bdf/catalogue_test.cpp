@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 #include "dlmf/bdf/catalogue.h"
 #include "dlmf/bdf/reader.h"
@@ -150,6 +151,12 @@ TEST(Catalogue, ASolutionOtherThan103Or145Stops) {
 
 TEST(Catalogue, DocumentListsEveryCardWithItsStatus) {
   const std::string md = CatalogueMarkdown();
+  // docs/decks.md carries the generated tables: regenerate with
+  //   (sed '/^# The catalogue$/q' docs/decks.md; dlmflutter cards) > new && mv new docs/decks.md
+  std::ifstream doc(DLMF_SOURCE_DIR "/docs/decks.md");
+  std::stringstream text;
+  text << doc.rdbuf();
+  EXPECT_NE(text.str().find(md), std::string::npos) << "docs/decks.md is out of date with the catalogue";
   EXPECT_NE(md.find("| CQUAD4 | structure | unsupported physics |"), std::string::npos);
   EXPECT_NE(md.find("| CAERO1 | aerodynamics | implemented |"), std::string::npos);
   EXPECT_NE(md.find("| DEQATN | other | ignored (no effect on the answer) |"), std::string::npos);
