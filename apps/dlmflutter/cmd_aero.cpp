@@ -29,21 +29,18 @@ bdf::Deck ReadDeckFor(const std::string& path, const bdf::SupportScope& scope) {
   return deck;
 }
 
-bdf::SupportScope AeroOnlyScope(bool allow_unsupported) {
+static bdf::SupportScope OneStageScope(bool structure, bool allow_unsupported) {
   bdf::SupportScope s;
-  s.structure = false;
+  s.structure = structure;
+  s.aero = !structure;
   s.flutter = false;
   s.allow_unsupported = allow_unsupported;
   return s;
 }
 
-bdf::SupportScope StructureOnlyScope(bool allow_unsupported) {
-  bdf::SupportScope s;
-  s.aero = false;
-  s.flutter = false;
-  s.allow_unsupported = allow_unsupported;
-  return s;
-}
+bdf::SupportScope AeroOnlyScope(bool allow_unsupported) { return OneStageScope(false, allow_unsupported); }
+
+bdf::SupportScope StructureOnlyScope(bool allow_unsupported) { return OneStageScope(true, allow_unsupported); }
 
 void AddAllowUnsupportedFlag(CLI::App* sub, bool& flag) {
   sub->add_flag("--allow-unsupported", flag,

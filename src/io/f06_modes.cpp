@@ -195,10 +195,7 @@ structure::ModeSet ReadF06Modes(const std::string& path, const F06ModesOptions& 
   structure::ModeSet ms;
   ms.source = "f06:" + path;
   const auto add_mode = [&](const F06EigenvalueRow& r) {
-    ms.eigenvalue.push_back(r.eigenvalue);
-    ms.frequency_hz.push_back(r.cycles);
-    ms.generalized_mass.push_back(r.generalized_mass);
-    ms.generalized_stiffness.push_back(r.generalized_stiffness);
+    ms.AddEigenvalueRow(r.eigenvalue, r.cycles, r.generalized_mass, r.generalized_stiffness);
   };
   if (vectors.empty()) {
     for (const auto& r : chosen->rows) add_mode(r);

@@ -629,10 +629,7 @@ structure::ModeSet ReadOp2Modes(const std::string& path, const Op2ModesOptions& 
   structure::ModeSet ms;
   ms.source = "op2:" + path;
   const auto add_mode = [&](const Op2EigenvalueRow& row) {
-    ms.eigenvalue.push_back(row.eigenvalue);
-    ms.frequency_hz.push_back(row.cycles);
-    ms.generalized_mass.push_back(row.generalized_mass);
-    ms.generalized_stiffness.push_back(row.generalized_stiffness);
+    ms.AddEigenvalueRow(row.eigenvalue, row.cycles, row.generalized_mass, row.generalized_stiffness);
   };
   if (vectors.empty()) {
     for (const auto& row : lama->rows) add_mode(row);

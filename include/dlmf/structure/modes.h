@@ -24,6 +24,13 @@ struct ModeSet {
   std::string source;                 ///< "solved", "f06:<path>", "punch:<path>", ...
 
   int n_modes() const { return static_cast<int>(phi.cols()); }
+  /// Appends one mode's eigenvalue-table entries (the shapes are phi's business).
+  void AddEigenvalueRow(double lambda, double hz, double gen_mass, double gen_stiffness) {
+    eigenvalue.push_back(lambda);
+    frequency_hz.push_back(hz);
+    generalized_mass.push_back(gen_mass);
+    generalized_stiffness.push_back(gen_stiffness);
+  }
   /// Row of (grid, dof 1..6) in phi, or -1 when the grid is not in the set.
   int Row(int grid, int dof) const;
 };
