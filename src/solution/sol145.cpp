@@ -7,6 +7,7 @@
 #include <cmath>
 #include <chrono>
 #include <filesystem>
+#include <set>
 
 #include "dlmf/bdf/catalogue.h"
 #include "dlmf/bdf/reader.h"
@@ -119,6 +120,51 @@ std::vector<gaf::GafPoint> ReadNastranQhh(const std::string& path,
   return out;
 }
 
+// Issue 11 §4: the grids an OP2 defines (BGPDT basic positions with their CD frames, else
+// GEOM1 GRIDs in the basic frame) and the deck does not, added to the deck, so that an
+// aerodynamic deck can run on the structure of the OP2 it is given. A grid whose position
+// or output frame the deck could not resolve is an error naming it. Returns how many were added.
+int AddGridsFromOp2(bdf::Deck& deck, const std::string& path) {
+  const io::Op2Contents op2 = io::ReadOp2(path);
+  const auto& geo = op2.geometry;
+  // Only the grids the mode shapes move (BGPDT of a SOL 145 run lists the aerodynamic points
+  // too, in frames of their own).
+  std::set<int> moved;
+  for (const auto& v : op2.eigenvectors)
+    for (std::size_t i = 0; i < v.point_ids.size(); ++i)
+      if (i >= v.point_types.size() || v.point_types[i] == 1) moved.insert(v.point_ids[i]);
+  int added = 0;
+  auto add = [&](int id, const Vec3& x_basic, int cd) {
+    if (id <= 0 || deck.grids.count(id) || !moved.count(id)) return;
+    if (cd != 0 && !deck.cord2r.count(cd))
+      throw InputError(fmt::format("{}: error: grid {} of the OP2 (not in the deck) has output "
+                                   "frame CD = {}, which the deck does not define; expected the "
+                                   "deck to define CORD2R {} or the GRID itself",
+                                   path, id, cd, cd));
+    bdf::Grid g;
+    g.id = id;
+    g.x = x_basic;
+    g.cd = cd;
+    g.where = {path, 0};
+    deck.grids.emplace(id, g);
+    ++added;
+  };
+  if (!geo.bgpdt.empty() && !geo.bgpdt_ids_from.empty()) {
+    for (const auto& b : geo.bgpdt)
+      if (b.cd >= 0) add(b.id, b.x_basic, b.cd);
+  } else {
+    for (const auto& g : geo.grids) {
+      if (g.cp != 0)
+        throw InputError(fmt::format("{}: error: grid {} of the OP2 (not in the deck) is given in "
+                                     "frame CP = {} and the file has no BGPDT; expected basic "
+                                     "positions (BGPDT) or the GRID in the deck",
+                                     path, g.id, g.cp));
+      add(g.id, g.x_cp, g.cd);
+    }
+  }
+  return added;
+}
+
 }  // namespace
 
 ModalAero PrepareModalAero(const std::string& deck_path, const Sol145Options& options) {
@@ -151,6 +197,13 @@ ModalAero PrepareModalAero(const std::string& deck_path, const Sol145Options& op
     if (d.first == "WKK")
       r.notices.push_back(fmt::format("DMI WKK ({}:{}) weights the box forces: Q_kk = W_kk S_kj A_jj^-1 D_jk",
                                       d.second.where.file, d.second.where.line));
+  if (options.modes_file) {
+    const std::string ext = fs::path(*options.modes_file).extension().string();
+    if (ext == ".op2" || ext == ".OP2")
+      if (const int n = AddGridsFromOp2(r.deck, *options.modes_file); n > 0)
+        r.notices.push_back(fmt::format("{} grids the deck does not define taken from {} (its basic "
+                                        "positions and output frames)", n, *options.modes_file));
+  }
   const model::Frames frames = model::Frames::Build(r.deck);
   const auto grid_pos = model::GridPositionsBasic(r.deck, frames);
 

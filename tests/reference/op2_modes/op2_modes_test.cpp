@@ -328,5 +328,46 @@ TEST(Op2PlatePknl, FlutterWithTheOp2ModesMatchesTheF06) {
                     "SPLINE2) and PKNL root tracking; see README.md.";
 }
 
+TEST(Op2PlatePknl, AnAeroOnlyDeckRunsOnTheGridsOfTheOp2) {
+  // Issue 11 §4: the deck lacks the GRIDs (no geom.inc, no rigid_modes.inc); BGPDT gives their
+  // basic positions. The flutter roots must equal the full deck's with the same OP2 modes.
+  DLMF_REQUIRE_REFERENCE(deck, "plate_pknl/0012_flutter.bdf");
+  const std::string op2 = testing::ReferencePath("plate_pknl/0012_flutter.op2");
+  const std::string dir = testing::ReferencePath("plate_pknl");
+  const std::string aero_only = ::testing::TempDir() + "/dlmf_plate_aero_only.bdf";
+  {
+    std::FILE* f = std::fopen(aero_only.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fprintf(f, "SOL 145\nCEND\nMETHOD = 1\nFMETHOD = 50\nBEGIN BULK\nINCLUDE '%s/aero_cards.inc'\n"
+                    "INCLUDE '%s/flutter_cards.inc'\nEIGRL,1,,,20\nENDDATA\n", dir.c_str(), dir.c_str());
+    std::fclose(f);
+  }
+  solution::Sol145Options o;
+  o.modes_file = op2;
+  const auto full = solution::RunSol145(deck, o);
+  const auto aero = solution::RunSol145(aero_only, o);
+  std::remove(aero_only.c_str());
+  ASSERT_EQ(aero.modes.grid_ids.size(), 117u);
+  ASSERT_EQ(full.flutter.size(), 1u);
+  ASSERT_EQ(aero.flutter.size(), 1u);
+  const auto& a = aero.flutter[0].sweeps;
+  const auto& b = full.flutter[0].sweeps;
+  ASSERT_EQ(a.size(), b.size());
+  double worst = 0;
+  for (std::size_t s = 0; s < a.size(); ++s)
+    for (std::size_t r = 0; r < a[s].roots.size(); ++r)
+      for (std::size_t p = 0; p < a[s].roots[r].points.size(); ++p) {
+        worst = std::max(worst, std::abs(a[s].roots[r].points[p].g - b[s].roots[r].points[p].g));
+        if (b[s].roots[r].points[p].freq_hz > 0)
+          worst = std::max(worst, std::abs(a[s].roots[r].points[p].freq_hz - b[s].roots[r].points[p].freq_hz) /
+                                      b[s].roots[r].points[p].freq_hz);
+      }
+  // BGPDT positions are float32 in this 32-bit file (7 digits) where the deck's GRIDs are exact.
+  EXPECT_LT(worst, 1e-5);
+  bool noticed = false;
+  for (const auto& n : aero.notices) noticed = noticed || n.find("117 grids the deck does not define") != std::string::npos;
+  EXPECT_TRUE(noticed);
+}
+
 }  // namespace
 }  // namespace dlmf
