@@ -1,6 +1,7 @@
 # dlmflutter front door.
 #   make run   — install what is missing (Debian), build Release, run the main job on the bundled example
 #   make test  — the same set-up, then the whole test suite (ctest)
+#   make sanitize — an ASan + UBSan build (build/asan) and the unit tests on it; any report fails
 # Build trees: build/release. Override JOBS=N for parallel builds.
 SHELL := /bin/bash
 BUILD_DIR ?= build/release
@@ -9,7 +10,8 @@ OUT ?= out
 DEBIAN_PACKAGES := cmake ninja-build g++ libeigen3-dev libopenblas-dev liblapacke-dev \
   libcli11-dev libfmt-dev libyaml-cpp-dev libgtest-dev libbenchmark-dev gnuplot-nox
 
-.PHONY: run test deps configure build clean bench
+.PHONY: run test deps configure build clean bench sanitize
+SAN_DIR ?= build/asan
 
 deps:
 	@missing=""; for p in $(DEBIAN_PACKAGES); do \
@@ -36,6 +38,14 @@ run: build
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# Sanitizers: -O1 keeps the build and the run short; leaks are checked too (ASan's LeakSanitizer).
+sanitize: deps
+	@cmake -S . -B $(SAN_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DDLMF_SANITIZE=ON -DDLMF_BUILD_BENCHMARKS=OFF > /dev/null
+	@cmake --build $(SAN_DIR) -j $(JOBS)
+	@cd $(SAN_DIR) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest -L unit --output-on-failure -j $(JOBS)
 
 bench: build
 	@for b in $(BUILD_DIR)/benchmarks/bench_*; do $$b; done

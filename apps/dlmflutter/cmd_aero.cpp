@@ -1,6 +1,7 @@
 // `dlmflutter mesh` and `dlmflutter aic`: the aero mesh and the DLM influence matrix.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -8,6 +9,7 @@
 #include "dlmf/aero/aic.h"
 #include "dlmf/aero/caero_mesh.h"
 #include "dlmf/bdf/reader.h"
+#include "dlmf/common/atomic_file.h"
 #include "dlmf/common/gnuplot.h"
 #include "dlmf/io/npy.h"
 #include "dlmf/io/op4.h"
@@ -20,7 +22,9 @@ void PrintWarnings(const std::vector<Diagnostic>& warnings) {
   for (const auto& w : warnings) std::fprintf(stderr, "%s\n", w.Format().c_str());
 }
 
-void PrintWarning(const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); }
+void PrintWarning(const std::string& line) {
+  std::fprintf(stderr, "%s\n", EscapeForTerminal(line, true).c_str());
+}
 
 bdf::Deck ReadDeckFor(const std::string& path, const bdf::SupportScope& scope) {
   bdf::Deck deck = bdf::ReadDeck(path);
@@ -75,7 +79,12 @@ aero::AeroModel ReadAeroModel(const std::string& path, bool allow_unsupported) {
 }
 
 void RunMesh(const MeshCommandOptions& o) {
+  if (!o.no_plot) PrepareOutputDirectory(o.out_dir);
   const aero::AeroModel m = ReadAeroModel(o.deck, o.allow_unsupported);
+  if (m.mesh.boxes.empty())
+    throw InputError(o.deck + ": error: no aerodynamic panels: the deck has no CAERO1 card, so "
+                     "there is no box mesh to summarise or draw; expected at least one CAERO1 "
+                     "(with an AERO or AEROS card)");
   std::printf("%s", aero::SummarizeAeroModel(m).c_str());
   if (o.no_plot) return;
   report::MeshPlotOptions po;
@@ -89,6 +98,13 @@ void RunMesh(const MeshCommandOptions& o) {
 }
 
 void RunAic(const AicCommandOptions& o) {
+  // The flags are checked as flags (not as AicOptions fields), before any work.
+  if (!(o.mach >= 0.0 && o.mach < 1.0))
+    throw InputError(fmt::format("--mach {}: expected a subsonic Mach number 0 <= M < 1 (the "
+                                 "doublet-lattice method is subsonic)", o.mach));
+  if (!(o.k >= 0.0) || !std::isfinite(o.k))
+    throw InputError(fmt::format("--k {}: expected a finite reduced frequency k >= 0", o.k));
+  PrepareOutputFile(o.out);
   const aero::AeroModel m = ReadAeroModel(o.deck, o.allow_unsupported);
   aero::AicOptions ao;
   ao.mach = o.mach;

@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "dlmf/aero/caero_mesh.h"
 #include "dlmf/bdf/reader.h"
+#include "dlmf/common/atomic_file.h"
 #include "dlmf/common/gnuplot.h"
 #include "dlmf/descramble/components.h"
 #include "dlmf/descramble/strips.h"
@@ -98,6 +99,7 @@ void RunStripLoads(const StripsCommandOptions& o) {
 }
 
 void RunStrips(const StripsCommandOptions& o) {
+  if (o.loads || !o.no_plot) PrepareOutputDirectory(o.out_dir);
   if (o.loads) return RunStripLoads(o);
   const bdf::Deck deck = ReadDeckFor(o.deck, AeroOnlyScope(o.allow_unsupported));
   const auto am = aero::BuildAeroModel(deck, model::Frames::Build(deck));

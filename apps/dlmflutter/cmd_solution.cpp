@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "dlmf/aero/caero_mesh.h"
 #include "dlmf/bdf/reader.h"
+#include "dlmf/common/atomic_file.h"
 #include "dlmf/common/gnuplot.h"
 #include "dlmf/gaf/gaf.h"
 #include "dlmf/io/op4.h"
@@ -45,6 +46,7 @@ struct ModesCommandOptions {
 };
 
 void RunModes(const ModesCommandOptions& o) {
+  PrepareOutputDirectory(o.out_dir);
   const bdf::Deck deck = ReadDeckFor(o.deck, StructureOnlyScope(o.allow_unsupported));
   const auto nm = structure::SolveNormalModes(deck);
   PrintWarnings(nm.warnings);
@@ -76,6 +78,7 @@ struct GafCommandOptions {
 
 // The SOL 145 pipeline up to Q_hh (modes with PARAM LMODES, splines, DLM), then OP4.
 void RunGaf(const GafCommandOptions& o) {
+  PrepareOutputFile(o.out);
   solution::Sol145Options so;
   so.scheme = SchemeFromString(o.scheme);
   so.series = SeriesFromString(o.series);
@@ -107,6 +110,7 @@ struct RunCommandOptions {
 };
 
 void RunRun(const RunCommandOptions& o) {
+  PrepareOutputDirectory(o.out_dir);
   solution::Sol145Options so;
   so.out_dir = o.out_dir;
   so.scheme = SchemeFromString(o.scheme);

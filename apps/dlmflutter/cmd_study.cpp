@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "dlmf/aero/caero_mesh.h"
+#include "dlmf/common/atomic_file.h"
 #include "dlmf/bdf/reader.h"
 #include "dlmf/descramble/components.h"
 #include "dlmf/model/frames.h"
@@ -23,6 +24,7 @@ struct StudyCommandOptions {
 };
 
 void RunStudyCommand(const StudyCommandOptions& o) {
+  PrepareOutputDirectory(o.out_dir);
   const study::StudySpec spec = study::ReadStudyFile(o.file);
   solution::StudyOptions so;
   so.out_dir = o.out_dir;
@@ -47,6 +49,7 @@ struct DeriveCommandOptions {
 };
 
 void RunDerive(const DeriveCommandOptions& o) {
+  PrepareOutputFile(o.out);
   const bdf::Deck deck = ReadDeckFor(o.deck, AeroOnlyScope(o.allow_unsupported));
   const auto am = aero::BuildAeroModel(deck, model::Frames::Build(deck));
   descramble::StripOptions so;

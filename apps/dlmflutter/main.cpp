@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "commands.h"
 #include "dlmf/common/error.h"
@@ -27,10 +28,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const dlmf::InputError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
+    // what() is terminal-safe (no NUL or control byte: error.h) and bounded, so the whole
+    // report reaches the user.
+    const std::string text = std::string(e.what()) + "\n";
+    std::fwrite(text.data(), 1, text.size(), stderr);
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "dlmflutter: error: %s\n", e.what());
+    const std::string text = "dlmflutter: error: " + dlmf::EscapeForTerminal(e.what(), true) + "\n";
+    std::fwrite(text.data(), 1, text.size(), stderr);
     return 3;
   }
   return 0;

@@ -4,9 +4,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <set>
 
 #include "dlmf/aero/panel.h"
+#include "dlmf/common/memory.h"
 
 namespace dlmf::aero {
 namespace {
@@ -45,12 +47,85 @@ std::vector<double> Divisions(const bdf::Deck& deck, const bdf::Caero1& c, int n
                          fmt::format("expected an integer >= 1 (or an AEFACT id in {})", l_name)));
     return {};
   }
+  // The reader's bound (src/bdf/cards_aero.cpp), kept here for decks built in code.
+  constexpr int kMaxDivisions = 10000;
+  if (n > kMaxDivisions) {
+    errors.Add(CardFieldError("CAERO1", c.eid, c.where, n_field, n_name, std::to_string(n),
+                              fmt::format("expected at most {} equal divisions", kMaxDivisions)));
+    return {};
+  }
   return UniformFractions(n);
+}
+
+/// Divisions of one direction as the deck asks for them (0 = unknown: a missing AEFACT).
+std::uint64_t DivisionCount(const bdf::Deck& deck, int n, int list_id) {
+  if (list_id > 0) {
+    auto it = deck.aefact.find(list_id);
+    if (it == deck.aefact.end() || it->second.values.size() < 2) return 0;
+    return it->second.values.size() - 1;
+  }
+  return n > 0 ? static_cast<std::uint64_t>(n) : 0;
+}
+
+// Refuses a mesh whose AIC would not fit in memory: the figure, then the panels (largest
+// first) that ask for the boxes.
+void CheckMeshMemory(const bdf::Deck& deck, const MeshBuildOptions& options) {
+  const MeshSizeEstimate est = EstimateMeshSize(deck);
+  if (est.boxes == 0) return;
+  const MemoryBudget budget = MemoryBudgetFor(options.memory_cap_bytes);
+  const std::string why = MemoryShortfall(
+      est.aic_bytes, fmt::format("one complex AIC of N = {} boxes (16·N² bytes)", est.boxes), budget);
+  if (why.empty()) return;
+  std::vector<MeshSizeEstimate::Panel> panels = est.panels;
+  std::stable_sort(panels.begin(), panels.end(),
+                   [](const auto& a, const auto& b) { return a.boxes > b.boxes; });
+  constexpr std::size_t kListed = 10;
+  std::vector<Diagnostic> ds;
+  for (std::size_t i = 0; i < panels.size() && i < kListed; ++i) {
+    const auto& p = panels[i];
+    if (p.boxes == 0) break;
+    Diagnostic d;
+    d.where = p.where;
+    d.card = "CAERO1";
+    d.card_id = p.eid;
+    d.has_card_id = true;
+    d.message = i == 0 ? fmt::format("{} x {} = {} of the mesh's {} boxes: {}; expected fewer "
+                                     "boxes (NSPAN, NCHORD or the LSPAN/LCHORD AEFACT lists)",
+                                     p.nspan, p.nchord, p.boxes, est.boxes, why)
+                       : fmt::format("{} x {} = {} of the mesh's {} boxes (see above)", p.nspan,
+                                     p.nchord, p.boxes, est.boxes);
+    ds.push_back(std::move(d));
+  }
+  if (panels.size() > kListed && panels[kListed].boxes > 0) {
+    Diagnostic d;
+    d.where = {deck.path, 0};
+    d.message = fmt::format("... and {} more CAERO1 cards with boxes", panels.size() - kListed);
+    ds.push_back(std::move(d));
+  }
+  throw InputError(std::move(ds));
 }
 
 }  // namespace
 
-AeroModel BuildAeroModel(const bdf::Deck& deck, const model::Frames& frames) {
+MeshSizeEstimate EstimateMeshSize(const bdf::Deck& deck) {
+  MeshSizeEstimate est;
+  for (const auto& [eid, c] : deck.caero1) {
+    MeshSizeEstimate::Panel p;
+    p.eid = eid;
+    p.where = c.where;
+    p.nspan = DivisionCount(deck, c.nspan, c.lspan);
+    p.nchord = DivisionCount(deck, c.nchord, c.lchord);
+    p.boxes = SaturatingBytes(p.nspan, p.nchord);
+    est.boxes = est.boxes + p.boxes < est.boxes ? UINT64_MAX : est.boxes + p.boxes;
+    est.panels.push_back(p);
+  }
+  est.aic_bytes = ComplexAicBytes(est.boxes);
+  return est;
+}
+
+AeroModel BuildAeroModel(const bdf::Deck& deck, const model::Frames& frames,
+                         const MeshBuildOptions& options) {
+  CheckMeshMemory(deck, options);
   AeroModel out;
   DiagnosticList errors;
   int acsid = 0;

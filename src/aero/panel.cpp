@@ -2,6 +2,7 @@
 #include "dlmf/aero/panel.h"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <fmt/format.h>
@@ -37,13 +38,23 @@ void PanelSpec::validate() const {
         "PanelSpec {} fields p1/p4: points 1 and 4 coincide in the y-z plane (zero span)", eid));
   CheckFractions(span_fractions, "span_fractions", eid);
   CheckFractions(chord_fractions, "chord_fractions", eid);
+  // Box ids EID + i_chord + NCHORD·i_span are ints: the last one must fit.
+  const long long last = static_cast<long long>(eid) +
+                         static_cast<long long>(span_fractions.size() - 1) *
+                             static_cast<long long>(chord_fractions.size() - 1) - 1;
+  if (last > std::numeric_limits<int>::max())
+    throw InputError(fmt::format("PanelSpec {}: box ids {} ... {} (EID + NSPAN·NCHORD − 1) exceed "
+                                 "the largest id {}; expected fewer boxes or a smaller EID",
+                                 eid, eid, last, std::numeric_limits<int>::max()));
 }
 
 std::vector<double> UniformFractions(int n) {
   DLMF_ASSERT(n >= 1, "UniformFractions needs n >= 1");
-  std::vector<double> f(n + 1);
-  for (int i = 0; i <= n; ++i) f[i] = static_cast<double>(i) / n;
-  f[n] = 1.0;
+  // Sizes and indices in std::size_t: n = INT_MAX must not overflow (n + 1, ++i).
+  const std::size_t count = static_cast<std::size_t>(n) + 1;
+  std::vector<double> f(count);
+  for (std::size_t i = 0; i < count; ++i) f[i] = static_cast<double>(i) / n;
+  f.back() = 1.0;
   return f;
 }
 

@@ -10,7 +10,32 @@ const std::string& EmptyString() {
   static const std::string kEmpty;
   return kEmpty;
 }
-constexpr long long kMaxThruRange = 10000000;  // guards against "1 THRU 2000000000"
+
+/// For a real literal that ParseReal refused although it has a real's form: whether it is too
+/// small (true) or too large (false), from its decimal exponent (leading digits + exponent).
+bool UnderflowsDouble(std::string_view text) {
+  const std::string_view t = Trim(text);
+  std::size_t i = 0;
+  if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+  long long int_digits = 0, lead_zeros = 0;
+  bool seen_nonzero = false, dot = false;
+  for (; i < t.size() && ((t[i] >= '0' && t[i] <= '9') || t[i] == '.'); ++i) {
+    if (t[i] == '.') { dot = true; continue; }
+    if (!dot) {
+      if (t[i] != '0' || seen_nonzero) ++int_digits, seen_nonzero = true;
+    } else if (!seen_nonzero) {
+      if (t[i] == '0') ++lead_zeros; else seen_nonzero = true;
+    }
+  }
+  if (i < t.size() && (t[i] == 'E' || t[i] == 'e' || t[i] == 'D' || t[i] == 'd')) ++i;
+  bool negative = false;
+  if (i < t.size() && (t[i] == '+' || t[i] == '-')) negative = t[i++] == '-';
+  long long exponent = 0;
+  for (; i < t.size() && t[i] >= '0' && t[i] <= '9'; ++i)
+    exponent = std::min<long long>(exponent * 10 + (t[i] - '0'), 1000000000LL);
+  const long long mantissa_exp = int_digits > 0 ? int_digits - 1 : -(lead_zeros + 1);
+  return mantissa_exp + (negative ? -exponent : exponent) < 0;
+}
 }  // namespace
 
 CardView::CardView(const RawCard& card, DiagnosticList& diagnostics, bool numeric_id)
@@ -127,6 +152,14 @@ double CardView::Real(int i, const char* field_name) {
   if (!v) {
     if (ParseInteger(t)) {
       Error(i, field_name, "expected a real number, got an integer (write '" + t + ".')");
+    } else if (ClassifyField(t) == FieldKind::kReal) {
+      Error(i, field_name,
+            UnderflowsDouble(t)
+                ? "real number out of range: its magnitude is below 2.2e-308, the smallest "
+                  "normal double, and it is not zero (it would be read as 0.0 or lose "
+                  "precision); expected 0.0 or a value of magnitude 2.2e-308 ... 1.8e308"
+                : "real number out of range: its magnitude is above 1.8e308, the largest "
+                  "double; expected a value of magnitude 2.2e-308 ... 1.8e308");
     } else {
       TypeError(i, field_name, "a real number");
     }
@@ -191,10 +224,24 @@ std::vector<int> CardView::IdList(int from, const char* field_name, bool stop_at
   std::vector<int> out;
   int n = size();
   int i = from;
+  bool capped = false;  // one error per card for an over-long list
+  auto too_many = [&](int field, long long count) {
+    if (!capped)
+      Error(field, field_name,
+            "the list would hold " + std::to_string(count) + " ids; a list (with its THRU ranges "
+            "expanded) may hold at most " + std::to_string(kMaxListIds) + " ids (each id is "
+            "stored and checked; a longer list would take gigabytes and minutes): split it or "
+            "list only the ids that exist");
+    capped = true;
+  };
   for (; i < n; ++i) {
     if (Blank(i)) continue;
     FieldKind k = Kind(i);
     if (k == FieldKind::kInteger) {
+      if (static_cast<long long>(out.size()) >= kMaxListIds) {
+        too_many(i, static_cast<long long>(out.size()) + 1);
+        continue;
+      }
       out.push_back(Int(i, field_name));
       continue;
     }
@@ -209,9 +256,8 @@ std::vector<int> CardView::IdList(int from, const char* field_name, bool stop_at
         Error(i + 1, "THRU upper bound",
               "THRU range is reversed (" + std::to_string(lo) + " THRU " + std::to_string(hi) +
                   "); expected an upper bound >= " + std::to_string(lo));
-      } else if (static_cast<long long>(hi) - lo > kMaxThruRange) {
-        Error(i + 1, "THRU upper bound",
-              "THRU range of more than " + std::to_string(kMaxThruRange) + " ids");
+      } else if (static_cast<long long>(out.size()) + (static_cast<long long>(hi) - lo) > kMaxListIds) {
+        too_many(i + 1, static_cast<long long>(out.size()) + (static_cast<long long>(hi) - lo));
       } else {
         for (long long v = static_cast<long long>(lo) + 1; v <= hi; ++v)
           out.push_back(static_cast<int>(v));

@@ -12,6 +12,30 @@ namespace dlmf::bdf::detail {
 
 namespace {
 
+/// Largest NSPAN / NCHORD a CAERO1 may give: generous (real DLM panels use tens of divisions)
+/// yet small enough that NSPAN·NCHORD and the box ids EID + NSPAN·NCHORD stay far inside an
+/// int; the box count of the whole mesh is then checked against memory when the mesh is built
+/// (dlmf/aero/caero_mesh.h).
+constexpr int kMaxDivisions = 10000;
+
+int Divisions(CardView& c, int i, const char* name) {
+  const int v = NonNegativeInt(c, i, name, 0);
+  if (c.Kind(i) == FieldKind::kInteger && v > kMaxDivisions)
+    c.Error(i, name, "expected at most " + std::to_string(kMaxDivisions) +
+                         " equal divisions (a DLM panel needs tens; for an uneven division give "
+                         "an AEFACT list)");
+  return v;
+}
+
+/// A Mach number of an MKAERO card: the doublet-lattice method is subsonic.
+void CheckMkaeroMach(CardView& c, int i, double mach) {
+  if (c.Kind(i) != FieldKind::kReal) return;
+  if (mach < 0.0) c.Error(i, "Mi", "expected a Mach number >= 0.0");
+  else if (!(mach < 1.0))
+    c.Error(i, "Mi", "expected a subsonic Mach number 0.0 <= M < 1.0 (the doublet-lattice "
+                     "method is subsonic)");
+}
+
 int Symmetry(CardView& c, int i, const char* name) {
   int v = c.IntOr(i, name, 0);
   if (c.Kind(i) == FieldKind::kInteger && (v < -1 || v > 1))
@@ -54,8 +78,8 @@ void ReadCaero1(CardView& c, DeckBuilder& b) {
   p.eid = PositiveInt(c, 1, "EID");
   p.pid = PositiveInt(c, 2, "PID");
   p.cp = NonNegativeInt(c, 3, "CP", 0);
-  p.nspan = NonNegativeInt(c, 4, "NSPAN", 0);
-  p.nchord = NonNegativeInt(c, 5, "NCHORD", 0);
+  p.nspan = Divisions(c, 4, "NSPAN");
+  p.nchord = Divisions(c, 5, "NCHORD");
   p.lspan = NonNegativeInt(c, 6, "LSPAN", 0);
   p.lchord = NonNegativeInt(c, 7, "LCHORD", 0);
   p.igid = PositiveInt(c, 8, "IGID");
@@ -217,7 +241,7 @@ void ReadMkaero1(CardView& c, DeckBuilder& b) {
   for (int i = 1; i <= 8; ++i) {
     if (c.Blank(i)) continue;
     double v = c.Real(i, "Mi");
-    if (c.Kind(i) == FieldKind::kReal && v < 0.0) c.Error(i, "Mi", "expected a Mach number >= 0.0");
+    CheckMkaeroMach(c, i, v);
     m.machs.push_back(v);
   }
   for (int i = 9; i <= 16; ++i) {
@@ -242,7 +266,7 @@ void ReadMkaero2(CardView& c, DeckBuilder& b) {
     if (c.Blank(i) && c.Blank(i + 1)) continue;
     double mach = c.Real(i, "Mi");
     double k = c.Real(i + 1, "Ki");
-    if (c.Kind(i) == FieldKind::kReal && mach < 0.0) c.Error(i, "Mi", "expected a Mach number >= 0.0");
+    CheckMkaeroMach(c, i, mach);
     if (c.Kind(i + 1) == FieldKind::kReal && k < 0.0) c.Error(i + 1, "Ki", "expected a reduced frequency >= 0.0");
     m.pairs.emplace_back(mach, k);
   }

@@ -4,6 +4,7 @@
 //   F_i = [F1 (FNF-FMID)(NF-i) + FNF (FMID-F1)(i-1)] / [(FNF-FMID)(NF-i) + (FMID-F1)(i-1)],
 // FMID default (F1+FNF)/2, which makes the spacing linear.
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "detail_card_readers.h"
@@ -11,13 +12,39 @@
 
 namespace dlmf::bdf::detail {
 
+/// Most values the THRU form of FLFACT may generate. Each value is a flutter loop (PK: one
+/// eigen-solution per root and trial k; the results keep every root of every loop), so 10000
+/// is generous — MSC decks use tens — while 1e9 (8 GB for the list alone) is refused at once.
+constexpr int kMaxFlfactValues = 10000;
+
+/// An FLFACT value is a density (ratio), a Mach number, a velocity or a reduced frequency:
+/// in any unit system its magnitude is 0 or between 1e-30 and 1e30. Beyond, it is a typing or
+/// unit error, and the flutter matrices overflow (V = 1e300 gave roots at 4.9e-324 Hz) or
+/// lose the aerodynamics (V = 1e-300 made k = b Im p / V infinite).
+void CheckFlfactMagnitude(CardView& c, int i, const char* name, double v) {
+  if (c.Kind(i) != FieldKind::kReal || v == 0.0) return;
+  const double a = std::abs(v);
+  if (a < 1e-30 || a > 1e30)
+    c.Error(i, name, "expected 0.0 or a magnitude between 1e-30 and 1e30 (a density ratio, Mach "
+                     "number, velocity or reduced frequency in deck units); beyond, the flutter "
+                     "matrices overflow or the aerodynamic forces vanish");
+}
+
 void ReadFlfact(CardView& c, DeckBuilder& b) {
   Flfact f;
   f.sid = PositiveInt(c, 1, "SID");
   if (c.Kind(3) == FieldKind::kString && Upper(c.Text(3)) == "THRU") {
     double f1 = c.Real(2, "F1");
+    CheckFlfactMagnitude(c, 2, "F1", f1);
     double fnf = c.Real(4, "FNF");
+    CheckFlfactMagnitude(c, 4, "FNF", fnf);
     int nf = PositiveInt(c, 5, "NF");
+    if (c.Kind(5) == FieldKind::kInteger && nf > kMaxFlfactValues)
+      c.Error(5, "NF",
+              "expected at most " + std::to_string(kMaxFlfactValues) + " values: the list would "
+              "hold " + std::to_string(nf) + " values (" +
+              std::to_string(static_cast<long long>(nf) * 8) + " bytes for the list alone, and one "
+              "flutter loop each)");
     double fmid = c.RealOr(6, "FMID", 0.5 * (f1 + fnf));
     c.NoMoreThan(7);
     if (c.ok() && f1 != fnf) {
@@ -37,8 +64,16 @@ void ReadFlfact(CardView& c, DeckBuilder& b) {
       }
     }
   } else {
-    for (int i = 2; i < c.size(); ++i)
-      if (!c.Blank(i)) f.values.push_back(c.Real(i, "Fi"));
+    for (int i = 2; i < c.size(); ++i) {
+      if (c.Blank(i)) continue;
+      if (static_cast<int>(f.values.size()) >= kMaxFlfactValues) {
+        c.Error(i, "Fi", "expected at most " + std::to_string(kMaxFlfactValues) +
+                             " values in one FLFACT list");
+        break;
+      }
+      f.values.push_back(c.Real(i, "Fi"));
+      CheckFlfactMagnitude(c, i, "Fi", f.values.back());
+    }
     if (f.values.empty() && c.ok()) c.Error(2, "F1", "required field is blank; expected a real number");
   }
   f.where = c.where();

@@ -19,6 +19,10 @@
 
 namespace dlmf::bdf::detail {
 
+/// Most ids one list field group (SET1, AELIST, SPC1, RBE2 ... with THRU ranges expanded) may
+/// hold: generous for the stick and panel models this program solves (docs/reliability.md).
+inline constexpr long long kMaxListIds = 1000000;
+
 class CardView {
  public:
   /// `label` replaces the card name in messages when the card's id is a name (e.g.
@@ -52,7 +56,8 @@ class CardView {
   std::string Components(int i, const char* field_name, bool required, bool allow_zero = false);
   /// Integer list from index `from` on, with "A THRU B" ranges expanded; blanks skipped.
   /// Stops (returning the index) at the first field that is neither an integer nor THRU when
-  /// `stop_at_other`; otherwise such a field is an error.
+  /// `stop_at_other`; otherwise such a field is an error. At most kMaxListIds ids: a longer
+  /// list (e.g. "1 THRU 10000000") is one error naming the count, before anything is expanded.
   std::vector<int> IdList(int from, const char* field_name, bool stop_at_other = false,
                           int* stopped_at = nullptr);
 

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 namespace dlmf::bdf::detail {
 
@@ -102,6 +103,10 @@ std::optional<long long> ParseInteger(std::string_view text) {
   return v;
 }
 
+// Out of double's range either way is refused: a literal beyond ±1.8e308 (overflow to
+// infinity) and a nonzero literal whose magnitude is below 2.2e-308, the smallest normal double
+// (underflow to zero, as "1.e-3205470", or to a subnormal number with fewer significant bits).
+// No deck value has such a magnitude; reading it as 0.0 would silently change the input.
 std::optional<double> ParseReal(std::string_view text) {
   std::string_view t = Trim(text);
   std::string s;
@@ -109,6 +114,11 @@ std::optional<double> ParseReal(std::string_view text) {
   char* end = nullptr;
   double v = std::strtod(s.c_str(), &end);
   if (!std::isfinite(v)) return std::nullopt;
+  if (std::abs(v) < std::numeric_limits<double>::min()) {
+    const std::size_t e = s.find('E');
+    const std::string_view mantissa = std::string_view(s).substr(0, e);
+    if (mantissa.find_first_of("123456789") != std::string_view::npos) return std::nullopt;
+  }
   return v;
 }
 

@@ -2,6 +2,7 @@
 #include "dlmf/flutter/flutter_case.h"
 
 #include <cmath>
+#include <limits>
 
 #include "detail_error.h"
 
@@ -40,11 +41,49 @@ static void CheckList(const std::vector<double>& v, const std::string& name, boo
   }
 }
 
+// Each velocity: finite, nonzero, and ½ρV² a finite normal number for the densities it is
+// flown at (every density for PK, its own for PKNL). Named by the velocity list's source.
+static void CheckVelocities(const FlutterCase& c) {
+  auto where = [&](std::size_t i) {
+    return c.velocity_source.empty() ? fmt::format("FlutterCase.velocities[{}]", i)
+                                     : fmt::format("{} value {}", c.velocity_source, i + 1);
+  };
+  const std::string owner = fmt::format("FLUTTER {} (VEL list)", c.id);
+  if (c.velocities.empty())
+    BadField(c.velocity_source.empty() ? "FlutterCase.velocities" : c.velocity_source, "",
+             owner + ": the list is empty: give at least one velocity");
+  for (std::size_t i = 0; i < c.velocities.size(); ++i) {
+    const double v = c.velocities[i];
+    if (!std::isfinite(v) || v == 0.0)
+      BadField(where(i), Num(v), owner + ": a velocity must be finite and nonzero (a negative "
+                                         "one only asks for eigenvectors)");
+    const bool pknl = c.method == FlutterMethod::kPknl && i < c.densities.size();
+    for (std::size_t j = 0; j < c.densities.size(); ++j) {
+      if (pknl && j != i) continue;
+      const double rho = c.densities[j];
+      const double q = 0.5 * rho * v * v;
+      if (!std::isfinite(q))
+        BadField(where(i), Num(v),
+                 fmt::format("{}: the dynamic pressure ½ρV² = ½·{}·V² overflows a double (above "
+                             "1.8e308): the PK matrices K − ½ρV²Qᴿ would be infinite and every root "
+                             "meaningless; expected a velocity in deck units of magnitude below {}",
+                             owner, Num(rho), Num(std::sqrt(2.0 / rho) * std::sqrt(std::numeric_limits<double>::max()))));
+      if (q < std::numeric_limits<double>::min())
+        BadField(where(i), Num(v),
+                 fmt::format("{}: the dynamic pressure ½ρV² = ½·{}·V² underflows a double "
+                             "(below 2.2e-308): the aerodynamic forces would vanish while "
+                             "k = b·Im(p)/V overflows; expected a velocity in deck units of "
+                             "magnitude above {}",
+                             owner, Num(rho), Num(std::sqrt(2.0 / rho) * std::sqrt(std::numeric_limits<double>::min()))));
+    }
+  }
+}
+
 void FlutterCase::validate() const {
   CheckList(densities, "densities", true, false);
   CheckList(machs, "machs", false, false);
   if (method == FlutterMethod::kPk || method == FlutterMethod::kPknl) {
-    CheckList(velocities, "velocities", false, true);
+    CheckVelocities(*this);
   } else {
     CheckList(reduced_frequencies, "reduced_frequencies", true, false);
   }

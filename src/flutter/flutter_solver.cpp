@@ -75,6 +75,8 @@ std::vector<RootCurve> BuildCurves(std::vector<LoopRoots>& loops, const std::vec
 
 void NoteUnconverged(const std::vector<LoopRoots>& loops, FlutterResult& res) {
   for (const auto& l : loops) {
+    // Why a loop gave up on a root (PK continuation), before the generic line per root.
+    for (const auto& m : l.messages) res.messages.push_back(ToString(res.method) + ": " + m);
     if (l.all_converged) continue;
     res.all_converged = false;
     for (const auto& r : l.roots)

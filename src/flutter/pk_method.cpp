@@ -6,6 +6,8 @@
 #include <limits>
 #include <utility>
 
+#include <fmt/format.h>
+
 #include "detail_eigen.h"
 #include "dlmf/flutter/root_tracking.h"
 
@@ -26,17 +28,29 @@ struct PkMatrices {
     const double dyn = 0.5 * rho * V * V;
     return {sys.K - (dyn * q.QR).cast<cplx>(), sys.B - (rho * refc * V / 4.0) * q.QIk};
   }
-  /// Every eigenpair at k (the full state-matrix eigen-solution).
+  /// Every eigenpair at k (the full state-matrix eigen-solution); empty when the matrices at
+  /// k are not finite (k far beyond the table, overflowing V² or 1/V): the eigen-solver is
+  /// never given NaN or infinity.
   std::vector<detail::EigenPair> At(double k) const {
+    if (!std::isfinite(k)) return {};
     const auto [Keff, Beff] = Effective(k);
-    return detail::StateEigenpairs(sys.M, Keff, Beff, sys.complex_stiffness, real_tol);
+    return Solve(Keff, Beff);
+  }
+  /// The eigenpairs of the effective matrices; empty when they or an eigenvalue are not finite.
+  std::vector<detail::EigenPair> Solve(const MatXc& Keff, const MatX& Beff) const {
+    if (!Keff.allFinite() || !Beff.allFinite()) return {};
+    auto eig = detail::StateEigenpairs(sys.M, Keff, Beff, sys.complex_stiffness, real_tol);
+    for (const auto& e : eig)
+      if (!std::isfinite(e.p.real()) || !std::isfinite(e.p.imag())) return {};
+    return eig;
   }
   /// The eigenpair at k that continues `prev`: Newton from prev when it converges to a pair
   /// that ContinueRoot's measure would also call a continuation (MAC >= kNewtonMinMac, p moved
   /// by less than half its size); otherwise the full eigen-solution and ContinueRoot. Both
   /// give the same eigenvalue of the same matrix to round-off; Newton costs one small LU a
-  /// step instead of a 2n-square eigen-decomposition.
-  detail::EigenPair Continue(double k, const detail::EigenPair& prev) const;
+  /// step instead of a 2n-square eigen-decomposition. False (next untouched) when the root
+  /// cannot be continued at k: matrices or eigenvalues not finite.
+  bool Continue(double k, const detail::EigenPair& prev, detail::EigenPair* next) const;
 };
 
 constexpr double kNewtonMinMac = 0.9;
@@ -77,29 +91,35 @@ double LeastSquaresFixedPoint(const std::vector<std::pair<double, double>>& hist
   return kest;
 }
 
-/// The eigenpair of `cand` that continues `prev` (smallest (1 − MAC) + |Δp|/|p_prev|).
-detail::EigenPair ContinueRoot(const detail::EigenPair& prev, const std::vector<detail::EigenPair>& cand,
-                               const MatX& M) {
-  std::size_t best = 0;
+/// The eigenpair of `cand` that continues `prev` (smallest (1 − MAC) + |Δp|/|p_prev|); false
+/// when there is none (no candidate, or no candidate with a finite cost).
+bool ContinueRoot(const detail::EigenPair& prev, const std::vector<detail::EigenPair>& cand,
+                  const MatX& M, detail::EigenPair* out) {
+  std::size_t best = cand.size();
   double best_cost = std::numeric_limits<double>::infinity();
   const double scale = std::max(std::abs(prev.p), 1e-300);
   for (std::size_t i = 0; i < cand.size(); ++i) {
     const double cost = (1.0 - MassMac(prev.u, cand[i].u, M)) + std::abs(cand[i].p - prev.p) / scale;
     if (cost < best_cost) best_cost = cost, best = i;
   }
-  return cand[best];
+  if (best == cand.size()) return false;
+  *out = cand[best];
+  return true;
 }
 
-detail::EigenPair PkMatrices::Continue(double k, const detail::EigenPair& prev) const {
+bool PkMatrices::Continue(double k, const detail::EigenPair& prev, detail::EigenPair* out) const {
+  if (!std::isfinite(k)) return false;
   const auto [Keff, Beff] = Effective(k);
+  if (!Keff.allFinite() || !Beff.allFinite()) return false;
   detail::EigenPair next = prev;
   if (newton && detail::RefineEigenpair(sys.M, Keff, Beff, real_tol, next) &&
+      std::isfinite(next.p.real()) && std::isfinite(next.p.imag()) &&
       MassMac(prev.u, next.u, sys.M) >= kNewtonMinMac &&
-      std::abs(next.p - prev.p) <= 0.5 * std::abs(prev.p))
-    return next;
-  return ContinueRoot(prev, detail::StateEigenpairs(sys.M, Keff, Beff, sys.complex_stiffness,
-                                                    real_tol),
-                      sys.M);
+      std::abs(next.p - prev.p) <= 0.5 * std::abs(prev.p)) {
+    *out = std::move(next);
+    return true;
+  }
+  return ContinueRoot(prev, Solve(Keff, Beff), sys.M, out);
 }
 
 }  // namespace
@@ -118,6 +138,15 @@ LoopRoots SolvePkLoop(const DampedSystem& sys, const KInterpolator& aero, double
   // First solve of the loop at k = 0 (FA1PKE: "START OF LARGE LOOP WITH K = 0.0").
   double kint = 0.0;
   std::vector<detail::EigenPair> eig = mats.At(kint);  // Im p >= 0, (Im, Re) ascending
+  if (eig.empty()) {
+    // Not finite at k = 0 (V² or ρV overflowing): no root can be started; a result that says
+    // so, not undefined behaviour.
+    out.all_converged = false;
+    out.messages.push_back(fmt::format(
+        "PK: no root at V = {:.6g} (rho = {:.6g}, Mach {:.4f}): the flutter matrices at k = 0 are "
+        "not finite (V, rho or the aerodynamics out of range)", V, rho, mach));
+    return out;
+  }
   const std::size_t nlist0 = eig.size();
   std::size_t nreal0 = 0;
   while (nreal0 < eig.size() && eig[nreal0].p.imag() == 0.0) ++nreal0;
@@ -140,7 +169,25 @@ LoopRoots SolvePkLoop(const DampedSystem& sys, const KInterpolator& aero, double
     detail::EigenPair cur = eig0[nreal0 + c];
     kint = 0.0;
     std::vector<std::pair<double, double>> history;  // (k trial, k estimate)
+    // A root that cannot be continued (k_est or the trial k not finite, or no finite
+    // eigen-solution at the trial k: V tiny against b·Im p, k far beyond the table) keeps its
+    // last good iterate, flagged unconverged, with a message.
+    auto give_up_root = [&](int it, double k_at, const char* why) {
+      RootPoint r = MakeRoot(cur, refc, rho, V, mach);
+      r.converged = false;
+      r.iterations = it;
+      out.roots.push_back(std::move(r));
+      out.all_converged = false;
+      out.messages.push_back(fmt::format(
+          "PK: root {} at V = {:.6g} (rho = {:.6g}, Mach {:.4f}) could not be continued at trial "
+          "{} (k = {:.6g}): {}; its last iterate is kept, flagged unconverged",
+          out.roots.size(), V, rho, mach, it, k_at, why));
+    };
     for (int it = 1;; ++it) {
+      if (!std::isfinite(cur.p.real()) || !std::isfinite(cur.p.imag())) {
+        give_up_root(it, kint, "the eigenvalue is not finite");
+        break;
+      }
       if (cur.p.imag() == 0.0) {  // real at this k: k_est = 0, accepted (FA1PKE: rktst = 0)
         RootPoint r = MakeRoot(cur, refc, rho, V, mach);
         r.iterations = it;
@@ -148,6 +195,10 @@ LoopRoots SolvePkLoop(const DampedSystem& sys, const KInterpolator& aero, double
         break;
       }
       const double kest = b * cur.p.imag() / V;
+      if (!std::isfinite(kest)) {
+        give_up_root(it, kest, "the estimate k = b Im p / V is not finite (V too small)");
+        break;
+      }
       if (std::abs(kest - kint) < fcase.eps) {
         RootPoint r = MakeRoot(cur, refc, rho, V, mach);
         r.iterations = it;
@@ -174,7 +225,12 @@ LoopRoots SolvePkLoop(const DampedSystem& sys, const KInterpolator& aero, double
         }
       }
       kint = give_up ? LeastSquaresFixedPoint(history, kest) : knext;
-      cur = mats.Continue(kint, cur);
+      detail::EigenPair next;
+      if (!mats.Continue(kint, cur, &next)) {
+        give_up_root(it, kint, "no finite eigen-solution at that k (k far beyond the table?)");
+        break;
+      }
+      cur = std::move(next);
       if (give_up) {
         RootPoint r = MakeRoot(cur, refc, rho, V, mach);
         r.converged = false;

@@ -23,8 +23,9 @@ void PlotOptions::validate() const {
   if (sweep < 0) detail::BadField("PlotOptions.sweep", std::to_string(sweep), "must be >= 0");
 }
 
-// Renders with the project's gnuplot runner (dlmf/common/gnuplot.h); a missing gnuplot or a
-// gnuplot error is reported in the outcome, not thrown: the data and script stay.
+// Renders with the project's gnuplot runner (dlmf/common/gnuplot.h: every picture is staged and
+// renamed into place only when gnuplot made it); a missing gnuplot or a gnuplot error is
+// reported in the outcome, not thrown: the data and script stay.
 PlotOutcome RunGnuplot(const std::string& script_path) {
   PlotOutcome out;
   if (!dlmf::GnuplotAvailable()) {
@@ -73,12 +74,14 @@ PlotOutcome WriteVgPlots(const std::string& stem, const FlutterResult& result, c
   const int n = static_cast<int>(sw.roots.size());
   std::string gp;
   gp += "# dlmflutter V-g / V-f / root locus; data in " + base + ".dat (one index per root)\n";
-  gp += "cd '" + std::filesystem::absolute(std::filesystem::path(stem)).parent_path().string() + "'\n";
+  gp += "cd " + GnuplotQuote(std::filesystem::absolute(std::filesystem::path(stem)).parent_path().string()) + "\n";
   gp += "set palette defined (0 '#1f77b4', 1 '#ff7f0e', 2 '#2ca02c', 3 '#d62728', 4 '#9467bd', 5 '#8c564b', 6 '#e377c2', 7 '#7f7f7f', 8 '#bcbd22', 9 '#17becf')\n";
   gp += "col(i) = word(\"#1f77b4 #ff7f0e #2ca02c #d62728 #9467bd #8c564b #e377c2 #7f7f7f #bcbd22 #17becf\", (i % 10) + 1)\n";
-  gp += fmt::format("N = {}\nDAT = '{}.dat'\nFL = '{}_flutter.dat'\n", n, base, base);
+  gp += fmt::format("N = {}\nDAT = {}\nFL = {}\n", n, GnuplotQuote(base + ".dat"),
+                    GnuplotQuote(base + "_flutter.dat"));
   auto vgf = [&](const std::string& term, const std::string& ext) {
-    std::string s = fmt::format("set terminal {} size {},{}\nset output '{}_vgf.{}'\n", term, o.width, o.height, base, ext);
+    std::string s = fmt::format("set terminal {} size {},{}\nset output {}\n", term, o.width, o.height,
+                                GnuplotQuote(fmt::format("{}_vgf.{}", base, ext)));
     s += "set multiplot layout 2,1 title " + GnuplotQuote(title) + " noenhanced\nset grid\nset key outside right\n";
     s += "set ylabel 'damping g'\nset xlabel ''\n";
     s += "plot for [i=0:N-1] DAT index i using 1:2 with linespoints pt 7 ps 0.4 lc rgb col(i) title sprintf('POINT %d', i+1), \\\n"
@@ -87,7 +90,8 @@ PlotOutcome WriteVgPlots(const std::string& stem, const FlutterResult& result, c
     s += "plot for [i=0:N-1] DAT index i using 1:3 with linespoints pt 7 ps 0.4 lc rgb col(i) title sprintf('POINT %d', i+1), \\\n"
          "     FL using 1:3 with points pt 6 ps 2 lw 2 lc rgb 'black' title 'flutter'\n";
     s += "unset multiplot\nunset output\n";
-    s += fmt::format("set terminal {} size {},{}\nset output '{}_locus.{}'\n", term, o.width, o.height, base, ext);
+    s += fmt::format("set terminal {} size {},{}\nset output {}\n", term, o.width, o.height,
+                     GnuplotQuote(fmt::format("{}_locus.{}", base, ext)));
     s += "set title " + GnuplotQuote(title + " root locus") + " noenhanced\nset xlabel 'Re p (1/s)'\nset ylabel 'Im p (1/s)'\nset grid\n";
     s += "plot for [i=0:N-1] DAT index i using 5:6 with linespoints pt 7 ps 0.4 lc rgb col(i) title sprintf('POINT %d', i+1)\n";
     s += "unset output\nunset title\n";

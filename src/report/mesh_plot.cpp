@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "dlmf/common/atomic_file.h"
+#include "dlmf/common/error.h"
 #include "dlmf/common/gnuplot.h"
 
 namespace dlmf::report {
@@ -16,6 +17,9 @@ namespace dlmf::report {
 std::string WriteMeshPlot(const aero::AeroModel& model, const std::string& out_dir,
                           const MeshPlotOptions& options) {
   namespace fs = std::filesystem;
+  if (model.mesh.boxes.empty())
+    throw InputError(options.title + ": error: no aerodynamic panels: the model has no CAERO1 "
+                     "boxes, so there is no mesh to draw; expected at least one CAERO1 card");
   fs::create_directories(out_dir);
   const auto& mesh = model.mesh;
   auto to_basic = [&](const Vec3& p) { return Vec3(mesh.origin_basic + mesh.R_basic_from_aero * p); };

@@ -1,8 +1,6 @@
 // Implementation of dlmf/report/strip_load_plot.h.
 #include "dlmf/report/strip_load_plot.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -79,11 +77,6 @@ std::string AxisText(const Vec3& e) {
     if (std::abs(std::abs(e(i)) - 1.0) < 1e-9)
       return fmt::format("{}{}", e(i) > 0 ? "+" : "-", i == 1 ? "y" : "z");
   return fmt::format("({:.3g}, {:.3g}, {:.3g})", e.x(), e.y(), e.z());
-}
-
-void RemoveQuietly(const std::string& p) {
-  std::error_code ec;
-  std::filesystem::remove(p, ec);
 }
 
 }  // namespace
@@ -295,19 +288,15 @@ StripLoadPlotFiles WriteStripLoadPlots(const std::string& path_stem,
     figs.push_back({"totals", &totals, breakdown.size(),
                     fmt::format("TOTAL UNFACTORED AND FACTORED DIRECT, INTERFERENCE AND STACKED "
                                 "%s {} {}", dsc::CoefficientName(load), where)});
-  struct Picture { std::string final_name, temp_name, terminal; };
-  auto script = [&](bool temp, std::vector<Picture>* pics) {
+  auto script = [&]() {
     std::string gp = "# dlmflutter spanwise strip loads (seed Figs 3, 4, 7, 8); data in " + base +
                      ".dat (its header names the columns);\n# run it from this directory: gnuplot " + base + ".gp\nset encoding utf8\n";
     gp += fmt::format("DAT = {}\n", GnuplotQuote(base + ".dat"));
-    const std::string tag = fmt::format(".tmp.{}", static_cast<long>(::getpid()));
     for (const Figure& f : figs)
       for (int part = 0; part < 2; ++part)
         for (const char* ext : {"png", "svg"}) {
           const std::string name = fmt::format("{}_{}_{}.{}", base, f.name,
                                                part == 0 ? "real" : "imag", ext);
-          const std::string file = temp ? name + tag : name;
-          if (pics) pics->push_back({name, file, ext});
           const std::string term =
               std::string(ext) == "png"
                   ? fmt::format("pngcairo size {},{} noenhanced font 'Sans,10'", o.width, o.height)
@@ -315,7 +304,7 @@ StripLoadPlotFiles WriteStripLoadPlots(const std::string& path_stem,
           std::string title = f.title;
           title.replace(title.find("%s"), 2, part == 0 ? "REAL" : "IMAGINARY");
           if (!o.title.empty()) title = o.title + (part == 0 ? " — real part" : " — imaginary part");
-          gp += fmt::format("set terminal {}\nset output {}\n", term, GnuplotQuote(file));
+          gp += fmt::format("set terminal {}\nset output {}\n", term, GnuplotQuote(name));
           gp += fmt::format("set title {}\nset xlabel {}\nset ylabel {}\n", GnuplotQuote(title),
                             GnuplotQuote(xlabel),
                             GnuplotQuote(fmt::format("{} {}", part == 0 ? "Real" : "Imaginary",
@@ -338,39 +327,24 @@ StripLoadPlotFiles WriteStripLoadPlots(const std::string& path_stem,
         }
     return gp;
   };
-  WriteStringAtomically(out.script, script(false, nullptr));
+  WriteStringAtomically(out.script, script());
   if (!o.render) return out;
 
   if (!GnuplotAvailable())
     throw InputError(out.script + ": error: gnuplot is not installed, so the strip load pictures "
                      "were not drawn; install it (apt-get install gnuplot-nox) or run the kept "
                      "script later (the data " + out.data + " is kept)");
-  std::vector<Picture> pics;
-  const std::string render_script =
-      path_stem + fmt::format(".render.{}.gp", static_cast<long>(::getpid()));
-  WriteStringAtomically(render_script, script(true, &pics));
-  auto cleanup = [&] {
-    RemoveQuietly(render_script);
-    for (const auto& p : pics) RemoveQuietly((dir / p.temp_name).string());
-  };
+  // RunGnuplot stages every picture and renames it into place only when gnuplot made it
+  // (dlmf/common/gnuplot.h): nothing half-written or temporary is left on failure.
+  std::vector<std::string> written;
   try {
-    RunGnuplot(render_script);
-    for (const auto& p : pics) {
-      std::error_code ec;
-      const auto size = fs::file_size(dir / p.temp_name, ec);
-      if (ec || size == 0)
-        throw InputError(fmt::format("gnuplot made no {} picture {}", p.terminal, p.final_name));
-    }
+    written = RunGnuplot(out.script);
   } catch (const InputError& e) {
-    cleanup();
     throw InputError(fmt::format("{}: error: the strip load pictures were not drawn (data and "
                                  "script kept): {}", out.script, e.what()));
   }
-  for (const auto& p : pics) {
-    fs::rename(dir / p.temp_name, dir / p.final_name);
-    out.images.push_back(path_stem + p.final_name.substr(base.size()));
-  }
-  RemoveQuietly(render_script);
+  for (const auto& w : written)
+    out.images.push_back(path_stem + fs::path(w).filename().string().substr(base.size()));
   return out;
 }
 

@@ -11,6 +11,7 @@
 
 #include "dlmf/common/atomic_file.h"
 #include "dlmf/common/error.h"
+#include "dlmf/common/gnuplot.h"
 
 namespace dlmf::structure {
 
@@ -147,26 +148,21 @@ std::vector<std::string> PlotModeShapes(const FeModel& model, const ModeSet& ms,
     WriteStringAtomically(dat_path, dat.str());
     const std::string script = fmt::format(
         "set terminal pngcairo size {0},{1} noenhanced\n"
-        "set output '{2}'\n"
+        "set output {2}\n"
         "set title 'Mode {3}: {4:.6g} Hz (scale {5:.3g})'\n"
         "set xlabel 'X basic'\nset ylabel 'Y basic'\nset zlabel 'Z basic'\n"
         "set view equal xyz\nset view 60,30\nset grid\n"
-        "splot '{6}' index 0 using 1:2:3:4:5:6 with vectors nohead lc rgb '#999999' dt 2 "
+        "splot {6} index 0 using 1:2:3:4:5:6 with vectors nohead lc rgb '#999999' dt 2 "
         "title 'undeformed', \\\n"
-        "      '{6}' index 1 using 1:2:3:4:5:6 with vectors nohead lc rgb '#1f4fbf' lw 2 "
+        "      {6} index 1 using 1:2:3:4:5:6 with vectors nohead lc rgb '#1f4fbf' lw 2 "
         "title 'deformed', \\\n"
-        "      '{6}' index 1 using 1:2:3 with points lc rgb '#1f4fbf' pt 7 ps 0.6 notitle\n",
-        o.width, o.height, base + ".png.tmp", mode, ms.frequency_hz[j], scale, base + ".dat");
+        "      {6} index 1 using 1:2:3 with points lc rgb '#1f4fbf' pt 7 ps 0.6 notitle\n",
+        o.width, o.height, GnuplotQuote(base + ".png"), mode, ms.frequency_hz[j], scale,
+        GnuplotQuote(base + ".dat"));
     WriteStringAtomically(gp_path, script);
-    const std::string cmd = fmt::format("cd {} && {} {} > /dev/null 2>&1", ShellQuote(o.directory),
-                                        ShellQuote(o.gnuplot), ShellQuote(base + ".gp"));
-    const std::string tmp_path = png_path + ".tmp";
-    if (std::system(cmd.c_str()) != 0 || !std::filesystem::exists(tmp_path)) {
-      std::error_code ec;
-      std::filesystem::remove(tmp_path, ec);
-      throw InputError(fmt::format("gnuplot failed on '{}' (run it by hand to see why)", gp_path));
-    }
-    std::filesystem::rename(tmp_path, png_path);  // atomic: no half-written PNG
+    // The picture is staged and renamed into place only when gnuplot made it (gnuplot.h): a
+    // killed or failed run leaves no half-written PNG and no temporary behind.
+    RunGnuplot(gp_path, o.gnuplot);
     pngs.push_back(png_path);
   }
   return pngs;

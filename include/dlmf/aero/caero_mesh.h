@@ -9,6 +9,7 @@
 // Frames: the mesh is in the aero frame (Mesh::R_basic_from_aero maps back to basic).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -41,10 +42,36 @@ struct AeroModel {
   double velocity = 0.0;      ///< AERO VELOCITY
 };
 
+/// The size of the mesh the deck's CAERO1 cards ask for, known before anything is built:
+/// per panel NSPAN·NCHORD boxes, or (len(LSPAN AEFACT) − 1)·(len(LCHORD AEFACT) − 1).
+struct MeshSizeEstimate {
+  struct Panel {
+    int eid = 0;
+    SourceLocation where;
+    std::uint64_t nspan = 0, nchord = 0;  ///< 0 when an AEFACT it names is missing
+    std::uint64_t boxes = 0;
+  };
+  std::vector<Panel> panels;   ///< ascending EID
+  std::uint64_t boxes = 0;     ///< N, all panels
+  std::uint64_t aic_bytes = 0; ///< one complex N × N AIC: 16·N² (dlmf/common/memory.h)
+};
+MeshSizeEstimate EstimateMeshSize(const bdf::Deck& deck);
+
+/// Limits checked before the mesh is built.
+struct MeshBuildOptions {
+  /// Memory the run may use; 0 = DLMF_MAX_MEMORY when set, else MemAvailable of /proc/meminfo
+  /// (dlmf/common/memory.h MemoryBudgetFor).
+  std::uint64_t memory_cap_bytes = 0;
+};
+
 /// Builds the mesh from the deck's AERO/AEROS, CAERO1, AEFACT, AESURF and AELIST cards.
 /// Throws dlmf::InputError listing every problem (missing AEFACT, bad fractions,
-/// overlapping box ids, AESURF boxes not on the mesh, no AERO/AEROS card...).
-AeroModel BuildAeroModel(const bdf::Deck& deck, const model::Frames& frames);
+/// overlapping box ids, AESURF boxes not on the mesh, no AERO/AEROS card...). Before any box
+/// is made, the box count is estimated (EstimateMeshSize): when one complex AIC of that many
+/// boxes would not fit the memory budget, the error gives the figure and the CAERO1 cards
+/// (largest first) that ask for the boxes.
+AeroModel BuildAeroModel(const bdf::Deck& deck, const model::Frames& frames,
+                         const MeshBuildOptions& options = {});
 
 /// A one-screen summary: panels, boxes, groups, control surfaces.
 std::string SummarizeAeroModel(const AeroModel& model);

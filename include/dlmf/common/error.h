@@ -6,10 +6,19 @@
 //    (parts that are unknown are left out). A reader collects all diagnostics of a deck in a
 //    DiagnosticList and throws once at the end, so the user sees every error at once.
 // 2. Internal invariants (bugs): DLMF_ASSERT(cond, msg) aborts with file and line, always on.
+//
+// Bounded and terminal-safe (docs/reliability.md): every rendered diagnostic escapes the bytes
+// a terminal would act on (EscapeForTerminal), so a NUL, ESC or other control byte read from a
+// deck can neither cut the report short nor drive the terminal; a DiagnosticList keeps the
+// first kMaxReportedErrors errors (and as many warnings), counts the rest, and folds an
+// identical repeat of a kept diagnostic into one line ("(reported N times)").
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <unordered_map>
 #include <vector>
 
 namespace dlmf {
@@ -44,7 +53,19 @@ Diagnostic CardFieldError(const std::string& card, long long id, const SourceLoc
                           int field, const std::string& name, const std::string& text,
                           const std::string& message);
 
-/// Bad user input. what() is all diagnostics, one per line.
+/// Errors (and, separately, warnings) reported in full; further ones are counted and
+/// summarised as "... and N more errors".
+inline constexpr std::size_t kMaxReportedErrors = 100;
+
+/// `s` with every byte a terminal would act on written as an escape: NUL and the other C0
+/// controls, DEL, C1 controls (U+0080-U+009F), bidirectional overrides (U+202A-U+202E,
+/// U+2066-U+2069) and bytes that are not valid UTF-8 become \xHH (\t, \r, \n for those;
+/// a newline is kept as is when `keep_newlines`, for multi-line messages). Valid printable
+/// UTF-8 (e.g. "—", "…") is kept.
+std::string EscapeForTerminal(std::string_view s, bool keep_newlines = false);
+
+/// Bad user input. what() is all diagnostics, one per line (at most kMaxReportedErrors of them,
+/// then one "... and N more" line; the text is terminal-safe, see EscapeForTerminal).
 class InputError : public std::runtime_error {
  public:
   explicit InputError(std::vector<Diagnostic> diagnostics);
@@ -55,22 +76,38 @@ class InputError : public std::runtime_error {
   std::string reason() const;
 
  private:
+  InputError(std::vector<Diagnostic> bounded, int);
   std::vector<Diagnostic> diagnostics_;
 };
 
-/// Accumulates diagnostics; ThrowIfErrors() throws one InputError with all errors.
+/// Accumulates diagnostics; ThrowIfErrors() throws one InputError with the errors.
+/// Bounded: the first kMaxReportedErrors distinct errors and as many distinct warnings are
+/// kept; an exact repeat of a kept one (same rendered line) only raises its repeat count;
+/// anything beyond the cap is counted. ErrorCount() counts every error added (kept, repeated
+/// or dropped), so "did this step add an error?" still works past the cap.
 class DiagnosticList {
  public:
-  void Add(Diagnostic d) { items_.push_back(std::move(d)); }
+  void Add(Diagnostic d);
   void Error(const SourceLocation& where, const std::string& message);
-  bool HasErrors() const;
-  std::size_t ErrorCount() const;
+  bool HasErrors() const { return error_count_ > 0; }
+  std::size_t ErrorCount() const { return error_count_; }
+  /// The kept diagnostics, in the order added (repeat counts not applied).
   const std::vector<Diagnostic>& items() const { return items_; }
+  /// The kept warnings, a repeated one with "(reported N times)", then one summary warning
+  /// when some were left out.
   std::vector<Diagnostic> Warnings() const;
+  /// Throws one InputError with the kept errors (as Warnings() does for warnings) when any
+  /// error was added.
   void ThrowIfErrors() const;
 
  private:
+  std::vector<Diagnostic> Collect(Diagnostic::Severity severity) const;
+
   std::vector<Diagnostic> items_;
+  std::vector<std::size_t> repeats_;                   ///< per kept item: extra identical adds
+  std::unordered_map<std::string, std::size_t> index_;  ///< rendered line -> kept item
+  std::size_t error_count_ = 0, kept_errors_ = 0, dropped_errors_ = 0;
+  std::size_t warning_count_ = 0, kept_warnings_ = 0, dropped_warnings_ = 0;
 };
 
 [[noreturn]] void AssertionFailed(const char* file, int line, const char* cond,

@@ -43,9 +43,15 @@ struct FlutterCase {
   double threshold_g = 0.0;           ///< flutter where g crosses this upward
   int nvalue = 0;                     ///< PK roots kept per loop (<= n); 0 = n
   double rhoref = 1.0;                ///< only for printing DENSITY RATIO = ρ/rhoref
+  /// Where the velocity list came from, for messages (e.g. "FLFACT 3 (goland.bdf:121)");
+  /// empty: messages name FlutterCase.velocities[i] and FLUTTER <id>.
+  std::string velocity_source;
 
   /// Throws InputError naming the field: empty lists, PKNL lists of unequal length,
-  /// non-positive density, |V| = 0, eps <= 0, ...
+  /// non-positive density, eps <= 0, ... Velocities (PK/PKNL): finite and nonzero, and the
+  /// dynamic pressure ½ρV² of every density must be a finite normal double (below 1.8e308,
+  /// at least 2.2e-308): beyond, the PK matrices K − ½ρV²Qᴿ are infinite (V = 1e300 gave
+  /// roots at 4.9e-324 Hz) or the aerodynamics vanish while b/V overflows (V = 1e-300).
   void validate() const;
 };
 

@@ -39,6 +39,7 @@
 // Shapes: M, B n×n real, K n×n complex, Q n×n complex per table entry.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "dlmf/flutter/flutter_case.h"
@@ -52,9 +53,15 @@ namespace dlmf::flutter {
 struct LoopRoots {
   std::vector<RootPoint> roots;  ///< eigenvector always filled here (tracking needs it)
   bool all_converged = true;
+  /// Why a root could not be continued (no finite eigen-solution at a trial k, k_est not
+  /// finite) or the loop gave no roots at all; such roots keep their last good iterate and are
+  /// flagged unconverged.
+  std::vector<std::string> messages;
 };
 
-/// Solves one PK loop (density rho, velocity V > 0) with the aerodynamics `aero`.
+/// Solves one PK loop (density rho, velocity V > 0) with the aerodynamics `aero`. Never gives
+/// the eigen-solver a non-finite matrix; a root that cannot be continued is returned as
+/// described at LoopRoots::messages, not undefined behaviour.
 LoopRoots SolvePkLoop(const DampedSystem& sys, const KInterpolator& aero, double refc, double rho,
                       double V, double mach, const FlutterCase& fcase,
                       const FlutterOptions& options);
