@@ -27,13 +27,12 @@ int Divisions(CardView& c, int i, const char* name) {
   return v;
 }
 
-/// A Mach number of an MKAERO card: the doublet-lattice method is subsonic.
+/// A Mach number of an MKAERO card. A supersonic one is legal Nastran input (MSC's supersonic
+/// methods) and only matters to the commands that build aerodynamics: the catalogue check
+/// refuses it there (catalogue.cpp), so `modes` still runs such a deck.
 void CheckMkaeroMach(CardView& c, int i, double mach) {
   if (c.Kind(i) != FieldKind::kReal) return;
   if (mach < 0.0) c.Error(i, "Mi", "expected a Mach number >= 0.0");
-  else if (!(mach < 1.0))
-    c.Error(i, "Mi", "expected a subsonic Mach number 0.0 <= M < 1.0 (the doublet-lattice "
-                     "method is subsonic)");
 }
 
 int Symmetry(CardView& c, int i, const char* name) {

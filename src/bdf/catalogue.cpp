@@ -251,6 +251,20 @@ std::vector<InputUse> UnusedInputs(const Deck& deck, const SupportScope& scope) 
           "DMAP is not executed; dlmflutter runs the standard sequence (output alters such as "
           "OUTPUT4 of QHH are the usual case)");
   }
+  // Supersonic MKAERO Mach numbers: the DLM is subsonic (MSC runs ZONA51 or Mach box there).
+  if (scope.aero) {
+    auto supersonic = [&](double m, const SourceLocation& w, const char* card) {
+      if (m < 1.0) return;
+      InputTally t{1, w, {}};
+      add(fmt::format("{} Mach {}", card, m), t, S::kUnsupported,
+          "supersonic aerodynamics not implemented (the doublet-lattice method is subsonic, "
+          "0 <= M < 1)");
+    };
+    for (const auto& c : deck.mkaero1)
+      for (double m : c.machs) supersonic(m, c.where, "MKAERO1");
+    for (const auto& c : deck.mkaero2)
+      for (const auto& [m, k] : c.pairs) supersonic(m, c.where, "MKAERO2");
+  }
   // Bulk data without a reader. An unsupported property that no element references cannot
   // change the answer (MSC reads properties only through their elements): harmless then.
   bool unread_elements = false;

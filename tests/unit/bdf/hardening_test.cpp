@@ -1,12 +1,13 @@
 // Issue 18 (hardening) in the bulk-data reader: sizes the deck sets are bounded at read time
 // with the figure (CAERO1 NSPAN/NCHORD, FLFACT NF, THRU lists), out-of-range reals are
-// refused either way (overflow and underflow), MKAERO Mach numbers must be subsonic, and a
+// refused either way (overflow and underflow), MKAERO Mach numbers are refused where they matter, and a
 // deck full of errors or of NUL/escape bytes gives a bounded, complete, terminal-safe report.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <string>
 
+#include "dlmf/bdf/catalogue.h"
 #include "dlmf/bdf/reader.h"
 
 namespace dlmf::bdf {
@@ -101,13 +102,24 @@ TEST(Hardening, RealsOutOfRangeAreRefusedBothWays) {
 }
 
 TEST(Hardening, MkaeroMachNumbersMustBeSubsonicAtTheirCard) {
-  // Used to fail late with "AicOptions.mach = 1.5" and no deck line.
-  EXPECT_EQ(ErrorsOf("MKAERO1,0.5,1.5\n,0.1,0.2\n"),
-            "<string>:1: error: MKAERO1 field 3 (Mi) = '1.5': expected a subsonic Mach number "
-            "0.0 <= M < 1.0 (the doublet-lattice method is subsonic)");
-  EXPECT_EQ(ErrorsOf("MKAERO2,0.5,0.1,1.0,0.2\n"),
-            "<string>:1: error: MKAERO2 field 4 (Mi) = '1.0': expected a subsonic Mach number "
-            "0.0 <= M < 1.0 (the doublet-lattice method is subsonic)");
+  // Used to fail late with "AicOptions.mach = 1.5" and no deck line. Supersonic Machs are legal
+  // Nastran input: the reader takes them and the catalogue check refuses them, at their card,
+  // for the commands that build aerodynamics (a `modes` run does not care).
+  EXPECT_EQ(ErrorsOf("MKAERO1,0.5,1.5\n,0.1,0.2\n"), "");
+  const Deck d = ReadDeckFromString("MKAERO1,0.5,1.5\n,0.1,0.2\nMKAERO2,0.5,0.1,1.0,0.2\n");
+  try {
+    CheckSupported(d, SupportScope{});
+    FAIL() << "supersonic MKAERO must stop a command that builds aerodynamics";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("MKAERO1 Mach 1.5 (1 time, first at <string>:1): supersonic aerodynamics"),
+              std::string::npos) << m;
+    EXPECT_NE(m.find("MKAERO2 Mach 1 (1 time, first at <string>:3)"), std::string::npos) << m;
+  }
+  SupportScope structure_only;
+  structure_only.aero = false;
+  structure_only.flutter = false;
+  EXPECT_NO_THROW(CheckSupported(d, structure_only));
   EXPECT_NE(ErrorsOf("MKAERO2,0.5,-0.1\n").find("expected a reduced frequency >= 0.0"),
             std::string::npos);
   EXPECT_EQ(ErrorsOf("MKAERO1,0.,0.99\n,0.,0.1\n"), "");

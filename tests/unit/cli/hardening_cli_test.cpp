@@ -139,8 +139,7 @@ TEST_F(HardeningCli, HugeListsAreRefusedWithTheFigureByEveryCommand) {
 TEST_F(HardeningCli, MachAndUnderflowErrorsNameTheDeckLine) {
   const std::string mach = Goland("mach.bdf", "MKAERO1,0.0,,,,,,,,+MK1", "MKAERO1,1.5,,,,,,,,+MK1");
   EXPECT_EQ(Run("run " + mach + " --quiet --no-plot --out " + OutDir()), 2);
-  EXPECT_NE(Err().find("mach.bdf:113: error: MKAERO1 field 2 (Mi) = '1.5': expected a subsonic "
-                       "Mach number 0.0 <= M < 1.0"),
+  EXPECT_NE(Err().find("MKAERO1 Mach 1.5 (1 time, first at " + mach + ":113): supersonic aerodynamics"),
             std::string::npos)
       << Err();
   EXPECT_EQ(Err().find("AicOptions"), std::string::npos);
