@@ -1,7 +1,8 @@
 # dlmflutter front door.
 #   make run   — install what is missing (Debian), build Release, run the main job on the bundled example
 #   make test  — the same set-up, then the whole test suite (ctest)
-#   make sanitize — an ASan + UBSan build (build/asan) and the unit tests on it; any report fails
+#   make sanitize — an ASan + UBSan build (build/asan): the unit tests and a replay of the fuzz
+#                   corpus (fuzz/corpus) on it; any report fails
 # Build trees: build/release. Override JOBS=N for parallel builds.
 SHELL := /bin/bash
 BUILD_DIR ?= build/release
@@ -42,10 +43,13 @@ test: build
 # Sanitizers: -O1 keeps the build and the run short; leaks are checked too (ASan's LeakSanitizer).
 sanitize: deps
 	@cmake -S . -B $(SAN_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DDLMF_SANITIZE=ON -DDLMF_BUILD_BENCHMARKS=OFF > /dev/null
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DDLMF_SANITIZE=ON -DDLMF_FUZZ=ON \
+	  -DDLMF_BUILD_BENCHMARKS=OFF > /dev/null
 	@cmake --build $(SAN_DIR) -j $(JOBS)
 	@cd $(SAN_DIR) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest -L unit --output-on-failure -j $(JOBS)
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  $(SAN_DIR)/fuzz/fuzz_bdf_reader_replay fuzz/corpus/bdf_reader
 
 bench: build
 	@for b in $(BUILD_DIR)/benchmarks/bench_*; do $$b; done
