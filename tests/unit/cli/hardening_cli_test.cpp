@@ -22,6 +22,7 @@
 
 #include "dlmf/common/atomic_file.h"
 #include "dlmf/common/gnuplot.h"
+#include "support/cli_fixture.h"
 
 namespace dlmf {
 namespace {
@@ -29,54 +30,21 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::string_literals;
 
-const char* kGoland = DLMF_SOURCE_DIR "/examples/goland_wing/goland.bdf";
+const char* kGoland = testing::kGolandDeck;
 
-std::string ReadAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::ReadAll;
 
-class HardeningCli : public ::testing::Test {
+class HardeningCli : public testing::CliFixture {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("dlmf_hardcli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  /// Runs the CLI with `args` (and an optional environment prefix); stdout/stderr are kept.
-  int Run(const std::string& args, const std::string& env = "") {
-    const std::string cmd = env + " " + std::string(DLMF_CLI_PATH) + " " + args + " > " +
-                            (dir_ / "stdout.txt").string() + " 2> " +
-                            (dir_ / "stderr.txt").string();
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-  std::string Err() { return ReadAll(dir_ / "stderr.txt"); }
-  std::string Out() { return ReadAll(dir_ / "stdout.txt"); }
-
   /// The Goland deck with line `from` replaced by `to`, written as `name`.
   std::string Goland(const std::string& name, const std::string& from, const std::string& to) {
-    std::string text = ReadAll(kGoland);
-    const std::size_t p = text.find(from);
-    EXPECT_NE(p, std::string::npos) << from;
-    if (p != std::string::npos) text.replace(p, from.size(), to);
-    const fs::path path = dir_ / name;
-    std::ofstream(path, std::ios::binary) << text;
-    return path.string();
+    return WriteVariant(name, ReadAll(kGoland), {{from, to}});
   }
   std::string Write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name, std::ios::binary) << text;
     return (dir_ / name).string();
   }
   std::string OutDir() const { return (dir_ / "out").string(); }
-
-  fs::path dir_;
 };
 
 const char* kFlfact = "FLFACT,3,300.,THRU,600.,31";

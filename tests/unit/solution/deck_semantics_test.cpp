@@ -21,57 +21,23 @@
 
 #include "dlmf/io/punch_modes.h"
 #include "dlmf/solution/sol145.h"
+#include "support/cli_fixture.h"
 
 namespace dlmf {
 namespace {
 
 namespace fs = std::filesystem;
 
-const char* kGoland = DLMF_SOURCE_DIR "/examples/goland_wing/goland.bdf";
+const char* kGoland = testing::kGolandDeck;
 
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class DeckSemantics : public ::testing::Test {
+/// The Goland deck with `replace` applied and `extra` bulk data, in the scratch folder.
+class DeckSemantics : public testing::CliFixture {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("dlmf_sem_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  /// The Goland deck with `replace` applied (pairs of exact line texts) and `extra` bulk data
-  /// before ENDDATA, written as `name`.
   std::string Variant(const std::string& name, const std::vector<std::pair<std::string, std::string>>& replace,
                       const std::string& extra = "") {
-    std::string text = ReadText(kGoland);
-    for (const auto& [from, to] : replace) {
-      const auto p = text.find(from);
-      EXPECT_NE(p, std::string::npos) << from;
-      if (p != std::string::npos) text.replace(p, from.size(), to);
-    }
-    const auto e = text.rfind("ENDDATA");
-    text.insert(e, extra);
-    const fs::path path = dir_ / name;
-    std::ofstream(path) << text;
-    return path.string();
+    return WriteVariant(name, testing::ReadAll(kGoland), replace, extra);
   }
-
-  int Cli(const std::string& args) {
-    const std::string cmd = std::string(DLMF_CLI_PATH) + " " + args + " > " +
-                            (dir_ / "stdout.txt").string() + " 2> " + (dir_ / "stderr.txt").string();
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-
-  fs::path dir_;
+  int Cli(const std::string& args) { return Run(args); }
 };
 
 int GolandBoxes() { return solution::PrepareModalAero(kGoland).aero.mesh.size(); }
@@ -173,17 +139,17 @@ TEST_F(DeckSemantics, ShellCardsStopRunBeforeAnyWorkAndAllowedTheyAreWarnedEvenW
   const std::string deck = Variant("shell.bdf", {}, "CQUAD4,9001,9001,1,2,3,4\nPSHELL,9001,1,.1\n");
   const fs::path out = dir_ / "out";
   EXPECT_EQ(Cli("run " + deck + " --quiet --no-plot --out " + out.string()), 2);
-  const std::string err = ReadText(dir_ / "stderr.txt");
+  const std::string err = Err();
   EXPECT_NE(err.find("CQUAD4 (1 time, first at " + deck), std::string::npos) << err;
   EXPECT_NE(err.find("--allow-unsupported"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(out)) << "nothing may be written before the check";
 
   ASSERT_EQ(Cli("run " + deck + " --quiet --no-plot --allow-unsupported --out " + out.string()), 0)
-      << ReadText(dir_ / "stderr.txt");
-  const std::string warned = ReadText(dir_ / "stderr.txt");
+      << Err();
+  const std::string warned = Err();
   EXPECT_NE(warned.find("WARNING: unsupported input ignored (--allow-unsupported): CQUAD4"),
             std::string::npos) << warned;
-  const std::string f06 = ReadText(out / "shell.f06");
+  const std::string f06 = testing::ReadAll(out / "shell.f06");
   EXPECT_NE(f06.find("unsupported input ignored (--allow-unsupported): CQUAD4"), std::string::npos);
 }
 
