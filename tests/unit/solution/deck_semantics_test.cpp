@@ -153,5 +153,18 @@ TEST_F(DeckSemantics, ShellCardsStopRunBeforeAnyWorkAndAllowedTheyAreWarnedEvenW
   EXPECT_NE(f06.find("unsupported input ignored (--allow-unsupported): CQUAD4"), std::string::npos);
 }
 
+TEST_F(DeckSemantics, ADeckWithoutPanelsSaysSoInsteadOfAnEmptyAic) {
+  // Used to end in "AicSolver: D is 0 x 0" after the modes were solved.
+  const std::string deck = Variant(
+      "nopanel.bdf", {{"CAERO1,1001,1000,0,12,8,,,1,+CA1\n+CA1,0.,0.,0.,6.0,0.,20.,0.,6.0\n", ""},
+                      {"SPLINE2,2001,1001,1001,1096,1,0.,1.,0,+SP1\n+SP1,0.,0.\n", ""}});
+  try {
+    solution::RunSol145(deck);
+    FAIL() << "a SOL 145 deck without CAERO1 must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no aerodynamic panels"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace dlmf
