@@ -568,7 +568,11 @@ Op2Contents ReadOp2(const std::string& path) {
 }
 
 structure::ModeSet ReadOp2Modes(const std::string& path, const Op2ModesOptions& options) {
-  const Op2Contents c = ReadOp2(path);
+  return ModesFromOp2(ReadOp2(path), options);
+}
+
+structure::ModeSet ModesFromOp2(const Op2Contents& c, const Op2ModesOptions& options) {
+  const std::string& path = c.path;
   if (c.eigenvalues.empty())
     Fail(path, fmt::format("no LAMA table (real eigenvalues) in the OP2; its tables: {}. Expected "
                            "the OP2 of a normal-modes run (SOL 103, or SOL 145/146 with the "

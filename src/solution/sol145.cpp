@@ -36,13 +36,19 @@ void Progress(const Sol145Options& o, const std::string& s) {
   if (o.progress) o.progress(s);
 }
 
-// Imported modes are in each grid's output (CD) frame; the project works in basic.
-structure::ModeSet ImportModes(const std::string& path, const bdf::Deck& deck,
-                               const model::Frames& frames) {
+bool IsOp2(const std::string& path) {
   const std::string ext = fs::path(path).extension().string();
-  structure::ModeSet m = (ext == ".f06" || ext == ".F06")   ? io::ReadF06Modes(path)
-                         : (ext == ".op2" || ext == ".OP2") ? io::ReadOp2Modes(path)
-                                                            : io::ReadPunchModes(path);
+  return ext == ".op2" || ext == ".OP2";
+}
+
+// Imported modes are in each grid's output (CD) frame; the project works in basic. An OP2 is
+// read once by the caller (`op2`), which also takes its grids.
+structure::ModeSet ImportModes(const std::string& path, const bdf::Deck& deck,
+                               const model::Frames& frames, const io::Op2Contents* op2) {
+  const std::string ext = fs::path(path).extension().string();
+  structure::ModeSet m = op2                              ? io::ModesFromOp2(*op2)
+                         : (ext == ".f06" || ext == ".F06") ? io::ReadF06Modes(path)
+                                                          : io::ReadPunchModes(path);
   if (m.phi.rows() == 0)
     throw InputError(path + ": error: the file has eigenvalues but no eigenvector tables; "
                             "expected modes with shapes (e.g. DISP(PRINT) = ALL)");
@@ -124,8 +130,8 @@ std::vector<gaf::GafPoint> ReadNastranQhh(const std::string& path,
 // GEOM1 GRIDs in the basic frame) and the deck does not, added to the deck, so that an
 // aerodynamic deck can run on the structure of the OP2 it is given. A grid whose position
 // or output frame the deck could not resolve is an error naming it. Returns how many were added.
-int AddGridsFromOp2(bdf::Deck& deck, const std::string& path) {
-  const io::Op2Contents op2 = io::ReadOp2(path);
+int AddGridsFromOp2(bdf::Deck& deck, const io::Op2Contents& op2) {
+  const std::string& path = op2.path;
   const auto& geo = op2.geometry;
   // Only the grids the mode shapes move (BGPDT of a SOL 145 run lists the aerodynamic points
   // too, in frames of their own).
@@ -193,16 +199,15 @@ ModalAero PrepareModalAero(const std::string& deck_path, const Sol145Options& op
   if (options.modes_file && !r.deck.grids.empty())
     r.notices.push_back("modes imported from " + *options.modes_file +
                         ": the deck's structural cards are not used");
-  for (const auto& d : r.deck.dmi)
-    if (d.first == "WKK")
-      r.notices.push_back(fmt::format("DMI WKK ({}:{}) weights the box forces: Q_kk = W_kk S_kj A_jj^-1 D_jk",
-                                      d.second.where.file, d.second.where.line));
-  if (options.modes_file) {
-    const std::string ext = fs::path(*options.modes_file).extension().string();
-    if (ext == ".op2" || ext == ".OP2")
-      if (const int n = AddGridsFromOp2(r.deck, *options.modes_file); n > 0)
-        r.notices.push_back(fmt::format("{} grids the deck does not define taken from {} (its basic "
-                                        "positions and output frames)", n, *options.modes_file));
+  if (auto w = r.deck.dmi.find("WKK"); w != r.deck.dmi.end())
+    r.notices.push_back(fmt::format("DMI WKK ({}:{}) weights the box forces: Q_kk = W_kk S_kj A_jj^-1 D_jk",
+                                    w->second.where.file, w->second.where.line));
+  std::optional<io::Op2Contents> op2;
+  if (options.modes_file && IsOp2(*options.modes_file)) {
+    op2 = io::ReadOp2(*options.modes_file);
+    if (const int n = AddGridsFromOp2(r.deck, *op2); n > 0)
+      r.notices.push_back(fmt::format("{} grids the deck does not define taken from {} (its basic "
+                                      "positions and output frames)", n, *options.modes_file));
   }
   const model::Frames frames = model::Frames::Build(r.deck);
   const auto grid_pos = model::GridPositionsBasic(r.deck, frames);
@@ -213,7 +218,7 @@ ModalAero PrepareModalAero(const std::string& deck_path, const Sol145Options& op
     lmodes = static_cast<int>(*p->second.int1);
   structure::ModeSet modes;
   if (options.modes_file) {
-    modes = ImportModes(*options.modes_file, r.deck, frames);
+    modes = ImportModes(*options.modes_file, r.deck, frames, op2 ? &*op2 : nullptr);
     CompleteGeneralizedMasses(modes, *options.modes_file, options.modes_mass_normalized);
     Progress(options, fmt::format("modes: {} imported from {}", modes.n_modes(), *options.modes_file));
   } else {

@@ -203,4 +203,7 @@ struct Op2ModesOptions {
 /// cannot be rotated (CD frame unknown, or not rectangular).
 structure::ModeSet ReadOp2Modes(const std::string& path, const Op2ModesOptions& options = {});
 
+/// ReadOp2Modes on a file already read (ReadOp2), for a caller that also needs its geometry.
+structure::ModeSet ModesFromOp2(const Op2Contents& contents, const Op2ModesOptions& options = {});
+
 }  // namespace dlmf::io
